@@ -49,3 +49,14 @@ add_dependencies(tools_tests corridor-sim)
 
 add_test(NAME DependencyRule
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/dependency_rule_test.sh ${PROJECT_SOURCE_DIR})
+
+# A real single-node Slurm (Debian's packages, private munge socket and slurm.conf) running a
+# sharded study and its merge. Registered only in the non-sanitizer build: CI runs both builds,
+# and one Slurm run is enough (the shards exercise the same code the study tests already cover
+# under the sanitizers). Exit 77 = skipped: the Slurm packages could not be installed.
+if(NOT CORRIDOR_SANITIZE)
+  add_test(NAME SlurmStudy
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/slurm_study_test.sh
+                   $<TARGET_FILE:corridor-sim> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(SlurmStudy PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()

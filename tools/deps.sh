@@ -28,6 +28,50 @@ corridor_install_missing_packages() {
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y --no-install-recommends "${missing[@]}"
 }
 
+# The Debian packages of a single-node Slurm, for tests/tools/slurm_study_test.sh and CI. Not in
+# CORRIDOR_PACKAGES: a user who never submits to a cluster does not need them.
+CORRIDOR_SLURM_PACKAGES=(slurmctld slurmd slurm-client munge)
+
+# Installs the missing Slurm packages without starting their services: the test runs its own
+# daemons from a temporary folder, and a machine without systemd cannot start Debian's anyway. A
+# policy-rc.d that exits 101 tells invoke-rc.d to start nothing; it is removed afterwards only if
+# this function created it. Returns non-zero when the packages cannot be installed.
+corridor_install_slurm_packages() {
+  local missing=()
+  local package
+  for package in "${CORRIDOR_SLURM_PACKAGES[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
+      missing+=("$package")
+    fi
+  done
+  if [ ${#missing[@]} -eq 0 ]; then
+    return 0
+  fi
+  local sudo=()
+  if [ "$(id -u)" -ne 0 ]; then
+    if ! sudo -n true 2>/dev/null; then
+      echo "corridor-sim: cannot install ${missing[*]}: not root and no password-less sudo" >&2
+      return 1
+    fi
+    sudo=(sudo -n)
+  fi
+  echo "corridor-sim: installing ${missing[*]} (services not started)"
+  local policy=/usr/sbin/policy-rc.d created_policy=0 status=0
+  if [ ! -e "$policy" ]; then
+    printf '#!/bin/sh\n# corridor-sim: start no service while installing Slurm.\nexit 101\n' |
+      "${sudo[@]}" tee "$policy" >/dev/null
+    "${sudo[@]}" chmod 755 "$policy"
+    created_policy=1
+  fi
+  {
+    "${sudo[@]}" apt-get update -q &&
+      DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -q --no-install-recommends \
+        "${missing[@]}"
+  } || status=$?
+  if [ "$created_policy" -eq 1 ]; then "${sudo[@]}" rm -f "$policy"; fi
+  return "$status"
+}
+
 if [ "${BASH_SOURCE[0]}" = "$0" ]; then
   corridor_install_missing_packages
 fi
