@@ -182,6 +182,20 @@ void readNavigation(const NodeRef& node, nav::NavigatorParams& n) {
   }
 }
 
+// The navigation parameters must suit the robot and the corridor; fails at `at` otherwise.
+void checkNavigationFits(const NodeRef& at, const ScenarioSpec& s) {
+  if (s.navigation.velocity.max_linear_mps > s.robot.limits.max_speed_mps + 1e-9) {
+    at.fail("velocity.max_linear_mps exceeds the robot's max_speed_mps (" +
+            std::to_string(s.robot.limits.max_speed_mps) + ")");
+  }
+  if (s.navigation.follow_wall.target_distance_m +
+          2.0 * s.navigation.follow_wall.robot_half_width_m >=
+      s.world.corridor.width_m) {
+    at.fail("follow_wall.target_distance_m leaves no room in a " +
+            std::to_string(s.world.corridor.width_m) + " m corridor");
+  }
+}
+
 void readRandomisation(const NodeRef& node, RandomisationSpec& r) {
   MapReader map(node);
   r.start_x_jitter_m = map.numberOr("start_x_jitter_m", 0.0, kNonNegative);
@@ -225,20 +239,12 @@ ScenarioSpec readScenario(const NodeRef& root) {
   s.navigation.velocity.max_linear_mps = s.robot.limits.max_speed_mps;
   s.navigation.velocity.max_angular_radps = s.robot.limits.max_turn_rate_radps;
   if (auto kinect = map.optional("kinect")) readKinect(*kinect, s.kinect);
-  if (auto navigation = map.optional("navigation")) readNavigation(*navigation, s.navigation);
-  if (s.navigation.velocity.max_linear_mps > s.robot.limits.max_speed_mps + 1e-9) {
-    map.required("navigation")
-        .fail("velocity.max_linear_mps exceeds the robot's max_speed_mps (" +
-              std::to_string(s.robot.limits.max_speed_mps) + ")");
+  if (auto navigation = map.optional("navigation")) {
+    spec::readNavigationOverrides(*navigation, s);
+  } else {
+    checkNavigationFits(root, s);
   }
   const double half_width = 0.5 * s.world.corridor.width_m;
-  if (s.navigation.follow_wall.target_distance_m +
-          2.0 * s.navigation.follow_wall.robot_half_width_m >=
-      s.world.corridor.width_m) {
-    map.required("navigation")
-        .fail("follow_wall.target_distance_m leaves no room in a " +
-              std::to_string(s.world.corridor.width_m) + " m corridor");
-  }
 
   MapReader start(map.required("start"));
   s.start.x_m = start.number("x_m", {0.0, s.world.corridor.length_m});
@@ -297,6 +303,11 @@ void readLightingOverrides(const NodeRef& node, sensors::Lighting& light) {
   light.sun_irradiance_w_m2 =
       map.numberOr("sun_irradiance_w_m2", light.sun_irradiance_w_m2, kNonNegative);
   map.rejectUnknownKeys();
+}
+
+void readNavigationOverrides(const NodeRef& node, ScenarioSpec& scenario) {
+  readNavigation(node, scenario.navigation);
+  checkNavigationFits(node, scenario);
 }
 
 UniformRange readDegreeRange(const NodeRef& node, Bounds bounds_deg) {

@@ -15,6 +15,10 @@ std::string namedFile(const yaml::NodeRef& node);
 /// Applies a `lighting_overrides` mapping (ambient and sun irradiance, sun azimuth and elevation).
 void readLightingOverrides(const yaml::NodeRef& node, sensors::Lighting& light);
 
+/// Applies a `navigation` mapping (the scenario file's keys) to `scenario.navigation`, then checks
+/// that the result suits the scenario's robot (speed limit) and corridor (room for the wall gap).
+void readNavigationOverrides(const yaml::NodeRef& node, ScenarioSpec& scenario);
+
 /// Reads `[min, max]` in degrees (min <= max, each within `bounds_deg`) as radians.
 UniformRange readDegreeRange(const yaml::NodeRef& node, yaml::Bounds bounds_deg);
 

@@ -1,5 +1,6 @@
 #include "sim/study.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <filesystem>
@@ -49,6 +50,10 @@ StudyCondition readCondition(const NodeRef& node, const ScenarioSpec& base) {
     }
     s.rejectUnknownKeys();
   }
+  if (auto navigation = map.optional("navigation")) {
+    spec::readNavigationOverrides(*navigation, c.scenario);
+  }
+  if (auto sweep = map.optional("sweep_value")) c.sweep_value = sweep->asNumber();
   if (auto paper = map.optional("paper")) {
     MapReader p(*paper);
     c.paper.trials = p.required("trials").asInteger(1, 1000000);
@@ -64,6 +69,16 @@ StudySpec readStudy(const NodeRef& root) {
   StudySpec s;
   s.source_file = root.file();
   s.name = map.string("name");
+  if (auto axis = map.optional("sweep_axis")) {
+    s.sweep_axis = axis->asString();
+    const bool printable = std::all_of(s.sweep_axis.begin(), s.sweep_axis.end(),
+                                       [](char ch) { return ch >= ' ' && ch <= '~'; });
+    if (s.sweep_axis.empty() || !printable) {
+      axis->fail(
+          "a sweep axis must be a non-empty label of printable ASCII (the plot's font has "
+          "no other letters)");
+    }
+  }
   const ScenarioSpec base = loadScenarioSpec(spec::namedFile(map.required("scenario")));
   s.trials = map.required("trials").asInteger(1, 1000000);
   if (auto seed = map.optional("seed"))
@@ -75,10 +90,24 @@ StudySpec readStudy(const NodeRef& root) {
   const NodeRef conditions = map.required("conditions");
   for (const NodeRef& c : conditions.elements()) {
     s.conditions.push_back(readCondition(c, base));
+    const StudyCondition& added = s.conditions.back();
     for (std::size_t k = 0; k + 1 < s.conditions.size(); ++k) {
-      if (s.conditions[k].name == s.conditions.back().name) {
-        MapReader(c).required("name").fail("the condition '" + s.conditions.back().name +
-                                           "' is listed twice");
+      if (s.conditions[k].name == added.name) {
+        MapReader(c).required("name").fail("the condition '" + added.name + "' is listed twice");
+      }
+    }
+    // A sweep is all or nothing: a plot with some conditions missing would mislead.
+    if (!s.sweep_axis.empty() && !added.sweep_value) {
+      c.fail("the study has a sweep_axis, so every condition needs a sweep_value");
+    }
+    if (s.sweep_axis.empty() && added.sweep_value) {
+      MapReader(c).required("sweep_value").fail("a sweep_value needs the study's sweep_axis");
+    }
+    for (std::size_t k = 0; added.sweep_value && k + 1 < s.conditions.size(); ++k) {
+      if (s.conditions[k].sweep_value == added.sweep_value) {
+        MapReader(c)
+            .required("sweep_value")
+            .fail("condition '" + s.conditions[k].name + "' has the same sweep_value");
       }
     }
   }

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,18 +12,25 @@
 
 namespace corridor::sim {
 
-/// One condition of a study: a name, the scenario with the condition's overrides applied, and
-/// the paper's count to compare with.
+/// One condition of a study: a name, the scenario with the condition's overrides (lighting,
+/// lighting_overrides, sun_range, navigation) applied, the paper's count to compare with, and
+/// where the condition sits on the study's sweep axis.
 struct StudyCondition {
   std::string name;
   ScenarioSpec scenario;
   PaperCount paper;
+  /// The condition's value on the study's sweep axis; set for every condition of a sweep study
+  /// (one with a sweep_axis) and for none of another.
+  std::optional<double> sweep_value;
 };
 
 /// Everything a study YAML file says.
 struct StudySpec {
   std::string name;
   std::string source_file;
+  /// What the conditions' sweep values measure, e.g. "sun irradiance, W/m^2"; empty when the
+  /// study is not a sweep. Printable ASCII: it labels the sweep plot's x axis.
+  std::string sweep_axis;
   int trials = 30;  ///< per condition
   std::uint64_t seed = 1;
   std::vector<StudyCondition> conditions;

@@ -54,7 +54,8 @@ double mean(double sum, int count) { return count > 0 ? sum / count : kNaN; }
 
 std::vector<ConditionSummary> summarise(const std::vector<TrialRecord>& records,
                                         const std::vector<std::string>& condition_order,
-                                        const std::map<std::string, PaperCount>& paper) {
+                                        const std::map<std::string, PaperCount>& paper,
+                                        const std::map<std::string, double>& sweep_values) {
   std::map<std::string, std::size_t> index;
   for (const auto& name : condition_order) {
     if (!index.emplace(name, index.size()).second) {
@@ -64,6 +65,15 @@ std::vector<ConditionSummary> summarise(const std::vector<TrialRecord>& records,
   for (const auto& [name, count] : paper) {
     if (!index.contains(name)) {
       throw std::invalid_argument("paper count given for unknown condition \"" + name + "\"");
+    }
+  }
+
+  for (const auto& [name, value] : sweep_values) {
+    if (!index.contains(name)) {
+      throw std::invalid_argument("sweep value given for unknown condition \"" + name + "\"");
+    }
+    if (!std::isfinite(value)) {
+      throw std::invalid_argument("sweep value of \"" + name + "\" is not finite");
     }
   }
 
@@ -100,6 +110,8 @@ std::vector<ConditionSummary> summarise(const std::vector<TrialRecord>& records,
     s.mean_dropout_fraction = mean(sums[i].dropout, s.trials);
     s.mean_min_clearance_m = mean(sums[i].clearance, s.trials);
     s.fisher_p = kNaN;
+    if (const auto v = sweep_values.find(s.name); v != sweep_values.end())
+      s.sweep_value = v->second;
     const auto p = paper.find(s.name);
     if (p != paper.end() && p->second.successes >= 0) {
       s.paper = p->second;
@@ -117,7 +129,7 @@ std::vector<ConditionSummary> summarise(const std::vector<TrialRecord>& records,
 std::string summaryCsv(const std::vector<ConditionSummary>& summaries) {
   std::string csv =
       "condition,trials,successes,rate,wilson_low,wilson_high,paper_successes,paper_trials,"
-      "fisher_p,mean_min_clearance_m,mean_dropout_fraction\n";
+      "fisher_p,mean_min_clearance_m,mean_dropout_fraction,sweep_value\n";
   for (const auto& s : summaries) {
     const bool has_paper = s.paper.successes >= 0;
     csv += csvField(s.name) + ',' + std::to_string(s.trials) + ',' + std::to_string(s.successes) +
@@ -127,17 +139,24 @@ std::string summaryCsv(const std::vector<ConditionSummary>& summaries) {
            (has_paper ? std::to_string(s.paper.trials) : "") + ',' +
            // %.6g, not fixed: p-values of 1e-10 are the interesting ones.
            fixedOrEmpty(s.fisher_p, "%.6g") + ',' + fixedOrEmpty(s.mean_min_clearance_m, "%.6f") +
-           ',' + fixedOrEmpty(s.mean_dropout_fraction, "%.6f") + '\n';
+           ',' + fixedOrEmpty(s.mean_dropout_fraction, "%.6f") + ',' +
+           // %.9g: the value as the study file wrote it, not rounded to a fixed grid.
+           (s.sweep_value ? format("%.9g", *s.sweep_value) : "") + '\n';
   }
   return csv;
 }
 
 std::string reportMarkdown(const std::string& study_name,
                            const std::vector<ConditionSummary>& summaries,
-                           const std::vector<std::string>& extra_lines) {
+                           const std::vector<std::string>& extra_lines,
+                           const std::string& sweep_axis) {
+  bool sweep = false;
+  for (const auto& s : summaries) sweep = sweep || s.sweep_value.has_value();
   std::string md = "# " + study_name + "\n\n";
-  md += "| condition | successes/trials | rate | Wilson 95 % | paper | paper rate | Fisher p |\n";
-  md += "|---|---|---|---|---|---|---|\n";
+  md += "| condition | ";
+  if (sweep) md += markdownCell(sweep_axis.empty() ? "sweep value" : sweep_axis) + " | ";
+  md += "successes/trials | rate | Wilson 95 % | paper | paper rate | Fisher p |\n";
+  md += sweep ? "|---|---|---|---|---|---|---|---|\n" : "|---|---|---|---|---|---|---|\n";
   for (const auto& s : summaries) {
     const bool has_paper = s.paper.successes >= 0;
     const std::string rate = std::isnan(s.rate) ? kNone : format("%.3f", s.rate);
@@ -150,9 +169,10 @@ std::string reportMarkdown(const std::string& study_name,
         has_paper && s.paper.trials > 0
             ? format("%.3f", static_cast<double>(s.paper.successes) / s.paper.trials)
             : kNone;
-    md += "| " + markdownCell(s.name) + " | " + std::to_string(s.successes) + "/" +
-          std::to_string(s.trials) + " | " + rate + " | " + wilson + " | " + paper_count + " | " +
-          paper_rate + " | " + pValue(s.fisher_p) + " |\n";
+    md += "| " + markdownCell(s.name) + " | ";
+    if (sweep) md += (s.sweep_value ? format("%.9g", *s.sweep_value) : kNone) + std::string(" | ");
+    md += std::to_string(s.successes) + "/" + std::to_string(s.trials) + " | " + rate + " | " +
+          wilson + " | " + paper_count + " | " + paper_rate + " | " + pValue(s.fisher_p) + " |\n";
   }
 
   md += "\n## Failure reasons\n\n";

@@ -40,6 +40,7 @@ corridor_test(sim_tests
     sim/trial_test.cpp
     sim/study_merge_test.cpp
     sim/study_report_test.cpp
+    sim/study_spec_test.cpp
     sim/trial_record_json_test.cpp
     sim/world_spec_loader_test.cpp
     sim/world_test.cpp

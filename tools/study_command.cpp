@@ -22,11 +22,14 @@ namespace corridor::tools {
 
 namespace {
 
-// What merge needs to rebuild the report: the study's name, its conditions in order, the paper.
+// What merge needs to rebuild the report: the study's name, its conditions in order, the paper,
+// and the sweep axis with each condition's value on it (none when the study is not a sweep).
 struct StudyMeta {
   std::string name;
   std::vector<std::string> conditions;
   std::map<std::string, sim::PaperCount> paper;
+  std::string sweep_axis;
+  std::map<std::string, double> sweep_values;
 };
 
 std::string metaJson(const StudyMeta& meta) {
@@ -37,6 +40,12 @@ std::string metaJson(const StudyMeta& meta) {
   for (const auto& [name, count] : meta.paper)
     paper[name] = {{"successes", count.successes}, {"trials", count.trials}};
   j["paper"] = paper;
+  if (!meta.sweep_axis.empty()) {
+    j["sweep_axis"] = meta.sweep_axis;
+    nlohmann::ordered_json values = nlohmann::ordered_json::object();
+    for (const auto& name : meta.conditions) values[name] = meta.sweep_values.at(name);
+    j["sweep_values"] = values;
+  }
   return j.dump(2) + "\n";
 }
 
@@ -51,6 +60,12 @@ StudyMeta readMeta(const std::string& path) {
   for (const auto& [name, count] : j.at("paper").items()) {
     meta.paper[name] = {count.at("successes").get<int>(), count.at("trials").get<int>()};
   }
+  // Absent in the study.json of a study without a sweep.
+  if (j.contains("sweep_axis")) {
+    meta.sweep_axis = j.at("sweep_axis").get<std::string>();
+    for (const auto& [name, value] : j.at("sweep_values").items())
+      meta.sweep_values[name] = value.get<double>();
+  }
   return meta;
 }
 
@@ -59,10 +74,10 @@ void writeResults(const std::filesystem::path& dir, const StudyMeta& meta,
   std::string lines;
   for (const auto& r : records) lines += sim::toJsonLine(r) + "\n";
   sim::writeFileAtomically((dir / "trials.jsonl").string(), lines);
-  const auto summaries = sim::summarise(records, meta.conditions, meta.paper);
+  const auto summaries = sim::summarise(records, meta.conditions, meta.paper, meta.sweep_values);
   sim::writeFileAtomically((dir / "summary.csv").string(), sim::summaryCsv(summaries));
   sim::writeFileAtomically((dir / "report.md").string(),
-                           sim::reportMarkdown(meta.name, summaries, {}));
+                           sim::reportMarkdown(meta.name, summaries, {}, meta.sweep_axis));
   sim::writeFileAtomically((dir / "study.json").string(), metaJson(meta));
 }
 
@@ -94,7 +109,9 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
   for (const auto& c : study.conditions) {
     meta.conditions.push_back(c.name);
     if (c.paper.successes >= 0) meta.paper[c.name] = c.paper;
+    if (c.sweep_value) meta.sweep_values[c.name] = *c.sweep_value;
   }
+  meta.sweep_axis = study.sweep_axis;
   nlohmann::ordered_json timing;
   timing["threads"] = threads;
   nlohmann::ordered_json per_trial = nlohmann::ordered_json::array();
@@ -131,7 +148,8 @@ int runMergeCommand(const std::vector<std::string>& shard_dirs, const std::strin
       const StudyMeta m = readMeta((dir / "study.json").string());
       if (i == 0) {
         meta = m;
-      } else if (m.name != meta.name || m.conditions != meta.conditions) {
+      } else if (m.name != meta.name || m.conditions != meta.conditions ||
+                 m.sweep_axis != meta.sweep_axis || m.sweep_values != meta.sweep_values) {
         errors << shard_dirs[i] << ": comes from another study than " << shard_dirs[0] << '\n';
         return 2;
       }

@@ -102,10 +102,35 @@ TEST(StudyReport, CsvHasTheFixedColumnsAndOneRowPerCondition) {
   const auto s = summarise(tableOne(), kOrder, {{"daylight", {27, 30}}, {"night", {28, 30}}});
   EXPECT_EQ(summaryCsv(s),
             "condition,trials,successes,rate,wilson_low,wilson_high,paper_successes,paper_trials,"
-            "fisher_p,mean_min_clearance_m,mean_dropout_fraction\n"
-            "daylight,30,27,0.900000,0.743789,0.965400,27,30,1,0.245000,0.050000\n"
-            "direct_sunlight,30,3,0.100000,0.034600,0.256211,,,,0.300000,0.500000\n"
-            "night,30,28,0.933333,0.786765,0.981523,28,30,1,0.200000,0.000000\n");
+            "fisher_p,mean_min_clearance_m,mean_dropout_fraction,sweep_value\n"
+            "daylight,30,27,0.900000,0.743789,0.965400,27,30,1,0.245000,0.050000,\n"
+            "direct_sunlight,30,3,0.100000,0.034600,0.256211,,,,0.300000,0.500000,\n"
+            "night,30,28,0.933333,0.786765,0.981523,28,30,1,0.200000,0.000000,\n");
+}
+
+TEST(StudyReport, SweepValuesGoToTheCsvAndAReportColumn) {
+  const auto s = summarise(tableOne(), kOrder, {},
+                           {{"daylight", 0.0}, {"direct_sunlight", 25.0}, {"night", 2.5}});
+  ASSERT_EQ(s.size(), 3u);
+  ASSERT_TRUE(s[1].sweep_value.has_value());
+  EXPECT_DOUBLE_EQ(*s[1].sweep_value, 25.0);
+  const std::string csv = summaryCsv(s);
+  EXPECT_NE(csv.find("\ndaylight,30,27,0.900000,0.743789,0.965400,,,,0.245000,0.050000,0\n"),
+            std::string::npos)
+      << csv;
+  EXPECT_NE(csv.find(",0.500000,25\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",2.5\n"), std::string::npos) << csv;
+  const std::string md = reportMarkdown("sweep", s, {}, "sun, W/m^2");
+  EXPECT_NE(md.find("| condition | sun, W/m^2 | successes/trials |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| direct_sunlight | 25 | 3/30 |"), std::string::npos) << md;
+  // Without sweep values there is no sweep column.
+  EXPECT_EQ(reportMarkdown("plain", summarise(tableOne(), kOrder, {}), {}, "sun").find("sun |"),
+            std::string::npos);
+}
+
+TEST(StudyReport, SweepValuesMustNameKnownConditionsAndBeFinite) {
+  EXPECT_THROW((void)summarise({}, kOrder, {}, {{"dusk", 1.0}}), std::invalid_argument);
+  EXPECT_THROW((void)summarise({}, kOrder, {}, {{"night", std::nan("")}}), std::invalid_argument);
 }
 
 TEST(StudyReport, CsvQuotesNamesWithCommas) {
