@@ -49,6 +49,7 @@ corridor_test(render_tests
   SOURCES
     sim/render/bitmap_font_test.cpp
     sim/render/rgb_image_test.cpp
+    sim/render/sweep_plot_test.cpp
   LIBS corridor_render)
 corridor_test(tools_tests SOURCES tools/validate_cli_test.cpp LIBS corridor_sim)
 add_dependencies(tools_tests corridor-sim)

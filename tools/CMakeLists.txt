@@ -10,7 +10,7 @@ add_executable(corridor-sim
   validate_command.cpp
 )
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(corridor-sim PRIVATE corridor_sim CLI11::CLI11 nlohmann_json::nlohmann_json corridor_warnings)
+target_link_libraries(corridor-sim PRIVATE corridor_sim corridor_render CLI11::CLI11 nlohmann_json::nlohmann_json corridor_warnings)
 
 if(CORRIDOR_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

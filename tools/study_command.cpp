@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "sim/render/sweep_plot.h"
 #include "sim/spec_error.h"
 #include "sim/study.h"
 #include "sim/study_merge.h"
@@ -76,8 +77,16 @@ void writeResults(const std::filesystem::path& dir, const StudyMeta& meta,
   sim::writeFileAtomically((dir / "trials.jsonl").string(), lines);
   const auto summaries = sim::summarise(records, meta.conditions, meta.paper, meta.sweep_values);
   sim::writeFileAtomically((dir / "summary.csv").string(), sim::summaryCsv(summaries));
+  std::vector<std::string> extra_lines;
+  // A sweep gets its plot; a shard that owns no trial of any condition has no point to draw.
+  const auto points = sim::render::sweepPoints(summaries);
+  if (!meta.sweep_axis.empty() && !points.empty()) {
+    sim::render::drawSweepPlot(points, meta.name + ": success rate", meta.sweep_axis)
+        .writePng((dir / "sweep.png").string());
+    extra_lines.push_back("![success rate against " + meta.sweep_axis + "](sweep.png)");
+  }
   sim::writeFileAtomically((dir / "report.md").string(),
-                           sim::reportMarkdown(meta.name, summaries, {}, meta.sweep_axis));
+                           sim::reportMarkdown(meta.name, summaries, extra_lines, meta.sweep_axis));
   sim::writeFileAtomically((dir / "study.json").string(), metaJson(meta));
 }
 
@@ -133,7 +142,8 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
   const std::filesystem::path dir(options.out_dir);
   writeResults(dir, meta, records);
   sim::writeFileAtomically((dir / "timing.json").string(), timing.dump(2) + "\n");
-  out << "wrote trials.jsonl, summary.csv, report.md, study.json and timing.json in "
+  out << "wrote trials.jsonl, summary.csv, report.md, study.json"
+      << (study.sweep_axis.empty() ? "" : ", sweep.png") << " and timing.json in "
       << options.out_dir << '\n';
   return 0;
 }

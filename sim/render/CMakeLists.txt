@@ -5,6 +5,7 @@ find_package(PNG REQUIRED)
 add_library(corridor_render
   bitmap_font.cpp
   rgb_image.cpp
+  sweep_plot.cpp
 )
 target_include_directories(corridor_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(corridor_render PUBLIC corridor_sim PRIVATE PNG::PNG corridor_warnings)

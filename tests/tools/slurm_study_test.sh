@@ -159,8 +159,10 @@ bash "$src/tools/slurm/wait.sh" --poll 0.5 "$array" "$merge" ||
   fail "the sharded study did not complete"
 cmp "$tmp/serial/trials.jsonl" "$tmp/run1/merged/trials.jsonl" ||
   fail "merged trials.jsonl differs from the unsharded run"
-cmp "$tmp/serial/summary.csv" "$tmp/run1/merged/summary.csv" ||
-  fail "merged summary.csv differs from the unsharded run"
+for file in summary.csv report.md sweep.png; do
+  cmp "$tmp/serial/$file" "$tmp/run1/merged/$file" ||
+    fail "merged $file differs from the unsharded run"
+done
 trials=$(wc -l <"$tmp/run1/merged/trials.jsonl")
 [ "$trials" -eq 12 ] || fail "expected 12 trials, merged $trials"
 echo "ok: 4 shards merged into the same $trials trials as the unsharded run"

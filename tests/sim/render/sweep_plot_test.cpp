@@ -1,0 +1,115 @@
+// The sweep plot: which conditions become points, where they land, and what is drawn there.
+#include "sim/render/sweep_plot.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "sim/proportion_statistics.h"
+
+namespace corridor::sim::render {
+namespace {
+
+constexpr Rgb kRate{205, 75, 25};
+constexpr Rgb kInterval{40, 110, 180};
+constexpr Rgb kWhite{255, 255, 255};
+
+SweepPoint point(double x, int successes, int trials) {
+  const ConfidenceInterval ci = wilsonInterval(successes, trials);
+  return {x, static_cast<double>(successes) / trials, ci.low, ci.high, successes, trials};
+}
+
+TEST(SweepPlot, PointsAreTheSweptConditionsWithTrialsInSweepOrder) {
+  std::vector<ConditionSummary> s(4);
+  s[0].name = "high";
+  s[0].sweep_value = 40.0;
+  s[0].trials = 10;
+  s[0].successes = 2;
+  s[0].rate = 0.2;
+  s[1].name = "none_run";  // a shard owning none of this condition's trials
+  s[1].sweep_value = 10.0;
+  s[2].name = "low";
+  s[2].sweep_value = 0.0;
+  s[2].trials = 10;
+  s[2].successes = 9;
+  s[2].rate = 0.9;
+  s[3].name = "unswept";
+  s[3].trials = 5;
+  const auto points = sweepPoints(s);
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_DOUBLE_EQ(points[0].x, 0.0);
+  EXPECT_EQ(points[0].successes, 9);
+  EXPECT_DOUBLE_EQ(points[1].x, 40.0);
+  EXPECT_DOUBLE_EQ(points[1].rate, 0.2);
+}
+
+TEST(SweepPlot, FrameSpansEveryPointWithAMarginOnNiceTicks) {
+  const std::vector<SweepPoint> points = {point(0.0, 9, 10), point(25.0, 3, 10),
+                                          point(40.0, 0, 10)};
+  const SweepPlotFrame f = sweepPlotFrame(points, 960, 600);
+  EXPECT_LT(f.x_min, 0.0);
+  EXPECT_GT(f.x_max, 40.0);
+  EXPECT_DOUBLE_EQ(f.x_tick, 5.0);  // 44.8 / 6 = 7.5, rounded to a 1-2-5 step
+  EXPECT_DOUBLE_EQ(f.px(f.x_min), f.left);
+  EXPECT_DOUBLE_EQ(f.px(f.x_max), f.right);
+  EXPECT_DOUBLE_EQ(f.py(0.0), f.bottom);
+  EXPECT_DOUBLE_EQ(f.py(1.0), f.top);
+  // A single point still gets an axis around it.
+  const SweepPlotFrame one = sweepPlotFrame({point(0.75, 5, 10)}, 960, 600);
+  EXPECT_LT(one.x_min, 0.75);
+  EXPECT_GT(one.x_max, 0.75);
+}
+
+TEST(SweepPlot, DrawsEachRateAsADotAndItsWilsonIntervalAsABar) {
+  const std::vector<SweepPoint> points = {point(0.0, 10, 10), point(20.0, 5, 10),
+                                          point(40.0, 1, 10)};
+  const RgbImage image = drawSweepPlot(points, "title", "x axis", 960, 600);
+  const SweepPlotFrame f = sweepPlotFrame(points, 960, 600);
+  ASSERT_EQ(image.width(), 960);
+  ASSERT_EQ(image.height(), 600);
+  for (const auto& p : points) {
+    const int x = static_cast<int>(std::lround(f.px(p.x)));
+    EXPECT_EQ(image.pixel(x, static_cast<int>(std::lround(f.py(p.rate)))), kRate) << p.x;
+    // Inside the interval, away from the dot: the bar. Well beyond its ends: no bar.
+    const double mid_low = 0.5 * (f.py(p.low) + f.py(p.rate));
+    if (f.py(p.low) - f.py(p.rate) > 20.0) {
+      EXPECT_EQ(image.pixel(x, static_cast<int>(std::lround(mid_low))), kInterval) << p.x;
+    }
+    const int above = static_cast<int>(std::lround(f.py(p.high))) - 8;
+    if (above > f.top + 2) {
+      EXPECT_NE(image.pixel(x, above), kInterval) << p.x;
+    }
+    const int below = static_cast<int>(std::lround(f.py(p.low))) + 8;
+    if (below < f.bottom - 2) {
+      EXPECT_NE(image.pixel(x, below), kInterval) << p.x;
+    }
+  }
+  // The 5/10 point's interval is about [0.24, 0.76]: bar at 0.3 and 0.7, none at 0.1 or 0.9.
+  const int x20 = static_cast<int>(std::lround(f.px(20.0)));
+  EXPECT_EQ(image.pixel(x20, static_cast<int>(std::lround(f.py(0.3)))), kInterval);
+  EXPECT_EQ(image.pixel(x20, static_cast<int>(std::lround(f.py(0.7)))), kInterval);
+  EXPECT_NE(image.pixel(x20, static_cast<int>(std::lround(f.py(0.1)))), kInterval);
+  EXPECT_NE(image.pixel(x20, static_cast<int>(std::lround(f.py(0.9)))), kInterval);
+  // Axes: the frame's bottom edge is ink; outside the frame the background stays white.
+  EXPECT_NE(image.pixel((f.left + f.right) / 2, f.bottom), kWhite);
+  EXPECT_EQ(image.pixel(image.width() - 5, image.height() / 2), kWhite);
+  // Title ink somewhere in the top rows.
+  bool title_ink = false;
+  for (int y = 0; y < 40 && !title_ink; ++y) {
+    for (int x = 0; x < image.width() && !title_ink; ++x) title_ink = image.pixel(x, y) != kWhite;
+  }
+  EXPECT_TRUE(title_ink);
+}
+
+TEST(SweepPlot, RefusesNoPointsNonFiniteValuesAndTinyImages) {
+  EXPECT_THROW((void)drawSweepPlot({}, "t", "x"), std::invalid_argument);
+  SweepPoint bad = point(1.0, 1, 2);
+  bad.x = std::nan("");
+  EXPECT_THROW((void)drawSweepPlot({bad}, "t", "x"), std::invalid_argument);
+  EXPECT_THROW((void)drawSweepPlot({point(1.0, 1, 2)}, "t", "x", 100, 100), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace corridor::sim::render
