@@ -148,13 +148,13 @@ slurmd -D -N localhost -f "$SLURM_CONF" >>"$tmp/log/slurmd.stdout" 2>&1 &
 pids+=($!)
 node_idle() { [ "$(sinfo -h -n localhost -o %T 2>/dev/null)" = idle ]; }
 wait_for 150 "the node to register as idle" node_idle
-echo "slurm up: $(sinfo -h -o '%P %D %T %C')"
+echo "[${SECONDS} s] slurm up: $(sinfo -h -o '%P %D %T %C')"
 
 # 1. Sharded on Slurm equals unsharded, byte for byte.
 "$exe" study "$study" --threads 2 --out "$tmp/serial" >"$tmp/log/serial.log" 2>&1 ||
   fail "the unsharded study failed: $(tail -n 5 "$tmp/log/serial.log")"
 read -r array merge < <(bash "$src/tools/slurm/submit.sh" --parsable "$study" 4 "$tmp/run1")
-echo "submitted array $array, merge $merge"
+echo "[${SECONDS} s] unsharded run done; submitted array $array, merge $merge"
 bash "$src/tools/slurm/wait.sh" --poll 0.5 "$array" "$merge" ||
   fail "the sharded study did not complete"
 cmp "$tmp/serial/trials.jsonl" "$tmp/run1/merged/trials.jsonl" ||
@@ -165,14 +165,14 @@ for file in summary.csv report.md sweep.png; do
 done
 trials=$(wc -l <"$tmp/run1/merged/trials.jsonl")
 [ "$trials" -eq 12 ] || fail "expected 12 trials, merged $trials"
-echo "ok: 4 shards merged into the same $trials trials as the unsharded run"
+echo "[${SECONDS} s] ok: 4 shards merged into the same $trials trials as the unsharded run"
 
 # 2. A failing shard: shard 2 cannot create its output folder (a file is in the way), exits 2,
 # and the merge that depended on it must end CANCELLED. One trial per condition keeps it short.
 mkdir -p "$tmp/run2"
 touch "$tmp/run2/shard-2"
 read -r array merge < <(bash "$src/tools/slurm/submit.sh" --parsable "$study" 4 "$tmp/run2" --trials 1)
-echo "submitted array $array, merge $merge (shard 2 must fail)"
+echo "[${SECONDS} s] submitted array $array, merge $merge (shard 2 must fail)"
 if states=$(bash "$src/tools/slurm/wait.sh" --poll 0.5 "$array" "$merge"); then
   fail "wait.sh exited 0 although shard 2 failed: $states"
 fi
@@ -181,4 +181,4 @@ grep -Eq "^${array}_2 FAILED$" <<<"$states" || fail "shard 2 did not end FAILED"
 grep -Eq "^${array}_0 COMPLETED$" <<<"$states" || fail "shard 0 did not end COMPLETED"
 grep -Eq "^$merge CANCELLED$" <<<"$states" || fail "the merge job did not end CANCELLED"
 [ ! -e "$tmp/run2/merged" ] || fail "the merge ran although a shard failed"
-echo "ok: a failing shard cancels the merge, and wait.sh says so"
+echo "[${SECONDS} s] ok: a failing shard cancels the merge, and wait.sh says so"

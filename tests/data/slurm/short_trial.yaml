@@ -5,7 +5,7 @@ robot: ../../../worlds/robots/pioneer2at.yaml
 lighting: ../../../scenarios/lighting/daylight.yaml
 kinect:
   resolution: qvga
-  rate_hz: 30
+  rate_hz: 15  # half the paper's rate: half the perception work per simulated second
 navigation:
   follow_wall: {side: right, target_distance_m: 0.3, corridor_width_m: 2.5, look_ahead_m: 1.6}
   velocity: {max_linear_mps: 0.75}
