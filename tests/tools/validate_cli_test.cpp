@@ -192,6 +192,7 @@ TEST_F(ValidateCli, StudyShardsMergeIntoTheUnshardedBytes) {
   for (const char* name : {"summary.csv", "study.json", "timing.json"}) {
     EXPECT_TRUE(std::filesystem::exists(all / name)) << name;
   }
+  EXPECT_FALSE(std::filesystem::exists(all / "sweep.png"));  // not a sweep study
   const Result bad_shard = run("study " + study + " --shard 3/2 --out " + (dir_ / "x").string());
   EXPECT_EQ(bad_shard.status, 2);
   EXPECT_NE(bad_shard.output.find("--shard 3/2"), std::string::npos) << bad_shard.output;
@@ -209,6 +210,43 @@ TEST_F(ValidateCli, StudyShardsMergeIntoTheUnshardedBytes) {
   EXPECT_EQ(run("run " + study + " --seed " + seed).status, 2);  // no --condition
   const Result json = run("run " + scenario + " --seed 5 --json");
   EXPECT_EQ(json.output, readAll(dir_ / "one" / "trial.json"));
+}
+
+TEST_F(ValidateCli, SweepStudyDrawsItsPlotAndMergeRedrawsIt) {
+  write("short.yaml", "name: short\nworld: " + kSource + "/worlds/paper_corridor.yaml\nrobot: " +
+                          kSource + "/worlds/robots/pioneer2at.yaml\nlighting: " + kSource +
+                          "/scenarios/lighting/night.yaml\nstart: {x_m: 1, y_m: -0.65}\n"
+                          "success: {time_limit_s: 0.3}\n");
+  const std::string study =
+      write("sweep.yaml",
+            "name: tiny_sweep\nsweep_axis: top speed, m/s\nscenario: short.yaml\ntrials: 2\n"
+            "conditions:\n"
+            "  - {name: slow, navigation: {velocity: {max_linear_mps: 0.3}}, sweep_value: 0.3}\n"
+            "  - {name: fast, navigation: {velocity: {max_linear_mps: 0.7}}, sweep_value: 0.7}\n");
+  const auto all = dir_ / "all", s0 = dir_ / "s0", s1 = dir_ / "s1", merged = dir_ / "merged";
+  const Result r = run("study " + study + " --threads 2 --out " + all.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string png = readAll(all / "sweep.png");
+  ASSERT_GT(png.size(), 8u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  EXPECT_NE(readAll(all / "report.md").find("](sweep.png)"), std::string::npos);
+  EXPECT_NE(readAll(all / "summary.csv").find(",0.7\n"), std::string::npos);
+  EXPECT_NE(readAll(all / "study.json").find("\"sweep_axis\": \"top speed, m/s\""),
+            std::string::npos);
+  ASSERT_EQ(run("study " + study + " --threads 1 --shard 0/2 --out " + s0.string()).status, 0);
+  ASSERT_EQ(run("study " + study + " --threads 1 --shard 1/2 --out " + s1.string()).status, 0);
+  const Result m = run("merge " + s0.string() + " " + s1.string() + " --out " + merged.string());
+  ASSERT_EQ(m.status, 0) << m.output;
+  EXPECT_EQ(readAll(merged / "sweep.png"), png);
+  EXPECT_EQ(readAll(merged / "summary.csv"), readAll(all / "summary.csv"));
+  // Shards of another sweep (other values) do not merge with these.
+  std::string other = readAll(s1 / "study.json");
+  other.replace(other.find("0.7"), 3, "0.8");
+  write("s1/study.json", other);
+  const Result mixed =
+      run("merge " + s0.string() + " " + s1.string() + " --out " + (dir_ / "mixed").string());
+  EXPECT_EQ(mixed.status, 2);
+  EXPECT_NE(mixed.output.find("comes from another study"), std::string::npos) << mixed.output;
 }
 
 }  // namespace
