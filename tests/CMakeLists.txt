@@ -65,5 +65,5 @@ if(NOT CORRIDOR_SANITIZE)
   add_test(NAME SlurmStudy
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/slurm_study_test.sh
                    $<TARGET_FILE:corridor-sim> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(SlurmStudy PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+  set_tests_properties(SlurmStudy PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 endif()

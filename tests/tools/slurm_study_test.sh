@@ -11,6 +11,9 @@
 set -euo pipefail
 
 readonly kSkip=77
+# A hang guard, far above the normal minute: a stuck job fails the test here, where the trap still
+# stops the daemons, rather than at CTest's timeout, which kills this script outright.
+readonly kHangGuard=300
 exe=$(realpath "$1")
 export CORRIDOR_SIM="$exe"  # for tools/slurm/submit.sh
 src=$(realpath "$2")
@@ -109,7 +112,8 @@ slurmd_port=$(free_port)
 export SLURM_CONF="$tmp/slurm.conf"
 cat >"$SLURM_CONF" <<CONF
 ClusterName=corridor-test
-SlurmctldHost=$(hostname -s)(127.0.0.1)
+# slurmctld starts only on the host SlurmctldHost names: this one, reached on the loopback.
+SlurmctldHost=$(uname -n | cut -d. -f1)(127.0.0.1)
 SlurmctldPort=$ctld_port
 SlurmdPort=$slurmd_port
 SlurmUser=root
@@ -155,7 +159,7 @@ echo "[${SECONDS} s] slurm up: $(sinfo -h -o '%P %D %T %C')"
   fail "the unsharded study failed: $(tail -n 5 "$tmp/log/serial.log")"
 read -r array merge < <(bash "$src/tools/slurm/submit.sh" --parsable "$study" 4 "$tmp/run1")
 echo "[${SECONDS} s] unsharded run done; submitted array $array, merge $merge"
-bash "$src/tools/slurm/wait.sh" --poll 0.5 "$array" "$merge" ||
+timeout "$kHangGuard" bash "$src/tools/slurm/wait.sh" --poll 0.5 "$array" "$merge" ||
   fail "the sharded study did not complete"
 cmp "$tmp/serial/trials.jsonl" "$tmp/run1/merged/trials.jsonl" ||
   fail "merged trials.jsonl differs from the unsharded run"
@@ -173,7 +177,7 @@ mkdir -p "$tmp/run2"
 touch "$tmp/run2/shard-2"
 read -r array merge < <(bash "$src/tools/slurm/submit.sh" --parsable "$study" 4 "$tmp/run2" --trials 1)
 echo "[${SECONDS} s] submitted array $array, merge $merge (shard 2 must fail)"
-if states=$(bash "$src/tools/slurm/wait.sh" --poll 0.5 "$array" "$merge"); then
+if states=$(timeout "$kHangGuard" bash "$src/tools/slurm/wait.sh" --poll 0.5 "$array" "$merge"); then
   fail "wait.sh exited 0 although shard 2 failed: $states"
 fi
 echo "$states"
