@@ -61,8 +61,12 @@ array_id=$(sbatch --parsable --array="0-$((shards - 1))" \
   --cpus-per-task="${CORRIDOR_CPUS_PER_SHARD:-1}" --output="$dir/logs/shard-%a.out" \
   "$here/study.sbatch" "$study" "$dir" "$@")
 array_id=${array_id%%;*}  # --parsable prints "ID;CLUSTER" on a multi-cluster set-up
-merge_id=$(sbatch --parsable --dependency="afterok:$array_id" --kill-on-invalid-dep=yes \
-  --output="$dir/logs/merge.out" "$here/merge.sbatch" "$shards" "$dir")
+if ! merge_id=$(sbatch --parsable --dependency="afterok:$array_id" --kill-on-invalid-dep=yes \
+  --output="$dir/logs/merge.out" "$here/merge.sbatch" "$shards" "$dir"); then
+  echo "submit.sh: the study array job $array_id was submitted but its merge job was not;" \
+    "merge by hand after it, or scancel $array_id" >&2
+  exit 1
+fi
 merge_id=${merge_id%%;*}
 
 if [ "$parsable" -eq 1 ]; then
