@@ -30,6 +30,7 @@ corridor_test(nav_tests
 corridor_test(sensors_tests SOURCES sensors/kinect_intrinsics_test.cpp sensors/kinect_test.cpp LIBS corridor_sensors)
 corridor_test(sim_tests
   SOURCES
+    sim/closed_loop_test.cpp
     sim/corridor_solids_test.cpp
     sim/depth_export_test.cpp
     sim/drive_limiter_test.cpp
@@ -44,7 +45,12 @@ corridor_test(sim_tests
     sim/world_spec_loader_test.cpp
     sim/world_test.cpp
   LIBS corridor_sim)
-corridor_test(tools_tests SOURCES tools/validate_cli_test.cpp LIBS corridor_sim)
+corridor_test(tools_tests
+  SOURCES
+    tools/study_progress_test.cpp
+    tools/validate_cli_test.cpp
+    ${PROJECT_SOURCE_DIR}/tools/study_progress.cpp
+  LIBS corridor_sim)
 add_dependencies(tools_tests corridor-sim)
 
 add_test(NAME DependencyRule

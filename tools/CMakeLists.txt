@@ -7,6 +7,7 @@ add_executable(corridor-sim
   output_folder.cpp
   run_command.cpp
   study_command.cpp
+  study_progress.cpp
   validate_command.cpp
 )
 find_package(nlohmann_json 3 REQUIRED)

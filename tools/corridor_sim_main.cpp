@@ -1,5 +1,6 @@
 // corridor-sim: the command-line front end. One subcommand per job; bad flags exit with status 2
 // and one line naming the flag.
+#include <unistd.h>
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -120,6 +121,7 @@ int main(int argc, char** argv) {
     corridor::tools::StudyOptions defaults;
     defaults.study_file = "scenarios/table1.yaml";
     defaults.out_dir = "results";
+    defaults.progress_on_terminal = isatty(STDERR_FILENO) != 0;
     return corridor::tools::runStudyCommand(defaults, std::cout, std::cerr);
   }
   if (validate->parsed()) return corridor::tools::runValidate(validate_files, std::cerr);
@@ -138,7 +140,10 @@ int main(int argc, char** argv) {
     if (*run_seed_option) run_options.seed = run_seed;
     return corridor::tools::runTrialCommand(run_options, std::cout, std::cerr);
   }
-  if (study->parsed()) return corridor::tools::runStudyCommand(study_options, std::cout, std::cerr);
+  if (study->parsed()) {
+    study_options.progress_on_terminal = isatty(STDERR_FILENO) != 0;
+    return corridor::tools::runStudyCommand(study_options, std::cout, std::cerr);
+  }
   if (merge->parsed())
     return corridor::tools::runMergeCommand(merge_dirs, merge_out, std::cout, std::cerr);
   if (capture->parsed()) {

@@ -5,7 +5,6 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <iomanip>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -17,6 +16,7 @@
 #include "sim/study_report.h"
 #include "sim/trial_record_json.h"
 #include "tools/output_folder.h"
+#include "tools/study_progress.h"
 
 namespace corridor::tools {
 
@@ -98,24 +98,31 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
   nlohmann::ordered_json timing;
   timing["threads"] = threads;
   nlohmann::ordered_json per_trial = nlohmann::ordered_json::array();
+  int total = 0;
+  for (int i = 0; i < study.trials; ++i) total += sim::shardOwns(i, shard, shards) ? 1 : 0;
+  total *= static_cast<int>(study.conditions.size());
+  StudyProgress progress(total, errors, options.progress_on_terminal);
   const auto start = std::chrono::steady_clock::now();
+  const auto elapsed_s = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
   const auto records =
       sim::runStudy(study, threads, shard, shards, [&](const sim::TrialRecord& r, double seconds) {
-        out << r.condition << " #" << r.trial << " (" << r.world << "): " << r.outcome
-            << (r.collision_body.empty() ? "" : " with " + r.collision_body) << " at " << std::fixed
-            << std::setprecision(1) << r.time_s << " s" << std::endl;  // flushed: progress shows
+        progress.trialDone(r, elapsed_s());
         per_trial.push_back({{"condition", r.condition},
                              {"trial", r.trial},
                              {"wall_s", seconds},
                              {"sim_s", r.time_s}});
       });
-  timing["total_wall_s"] =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  progress.finish();
+  timing["total_wall_s"] = elapsed_s();
   timing["trials"] = per_trial;
 
   const std::filesystem::path dir(options.out_dir);
   writeResults(dir, meta, records);
   sim::writeFileAtomically((dir / "timing.json").string(), timing.dump(2) + "\n");
+  out << study.name << ": " << progress.successes() << " of " << records.size()
+      << " trials succeeded\n";
   out << "wrote trials.jsonl, summary.csv, report.md, study.json and timing.json in "
       << options.out_dir << '\n';
   return 0;

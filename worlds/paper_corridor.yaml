@@ -18,6 +18,7 @@ windows:  # office windows on the left wall; the sun comes in through them
   - {name: window_3, wall: left, center_x_m: 8.5, width_m: 1.6, sill_height_m: 0.9, height_m: 1.4}
   - {name: window_4, wall: left, center_x_m: 11.5, width_m: 1.6, sill_height_m: 0.9, height_m: 1.4}
 boxes:
-  # On the reference line (0.3 m from the right wall), as in the paper's Fig. 7.
+  # In the robot's path, as in the paper's Fig. 7: centred where its right side runs when it keeps
+  # td = 0.3 m from the right wall.
   - {name: box_on_path, size_m: [0.40, 0.40, 0.45], position_m: [6.0, -0.95], mass_kg: 4.0}
   - {name: box_left, size_m: [0.50, 0.35, 0.60], position_m: [10.0, 0.85], yaw_deg: 10, mass_kg: 6.0}

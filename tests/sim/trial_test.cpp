@@ -126,16 +126,16 @@ TEST(Study, TrialSeedsAreFixedByStudySeedConditionAndIndex) {
 
 TEST(Study, OneOrTwoThreadsAndShardsGiveTheSameBytes) {
   StudySpec study = loadStudySpec(kScenarios + "table1.yaml");
-  study.trials = 2;
+  study.trials = 3;            // 6 trials in all
   study.conditions.resize(2);  // daylight, direct_sunlight
   for (auto& c : study.conditions) c.scenario.success.time_limit_s = 0.5;
   const auto serial = runStudy(study, 1, 0, 1);
   const auto parallel = runStudy(study, 2, 0, 1);
-  ASSERT_EQ(serial.size(), 4u);
+  ASSERT_EQ(serial.size(), 6u);
   EXPECT_EQ(jsonOf(serial), jsonOf(parallel));
   const auto shard0 = runStudy(study, 2, 0, 2);
   const auto shard1 = runStudy(study, 1, 1, 2);
-  EXPECT_EQ(shard0.size(), 2u);
+  EXPECT_EQ(shard0.size(), 4u);  // indices 0 and 2 of each condition
   const auto merged = mergeTrials({shard1, shard0}, {"daylight", "direct_sunlight"});
   EXPECT_EQ(jsonOf(serial), jsonOf(merged));
   // Trials cycle over the study's corridors.

@@ -1,0 +1,115 @@
+// Integration tests on the real loop (Bullet, the simulated Kinect, the whole navigation stack):
+// the robot traverses empty corridors, avoids the paper's Fig. 7 box and comes back to its
+// reference line, and a blocked corridor ends as a named failure, not a crash.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "sim/study.h"
+#include "sim/trial.h"
+#include "sim/world_spec.h"
+
+namespace corridor::sim {
+namespace {
+
+const std::string kSource = CORRIDOR_SOURCE_DIR;
+
+// The paper trial (P2-AT at 0.75 m/s, QVGA, daylight) moved into `world_file`, its start kept at
+// the same distance from the right wall, as a study does for its corridors.
+ScenarioSpec paperTrialIn(const std::string& world_file) {
+  StudySpec study;
+  StudyCondition condition;
+  condition.name = "integration";
+  condition.scenario = loadScenarioSpec(kSource + "/scenarios/paper_trial.yaml");
+  study.worlds.push_back(loadWorldSpec(kSource + "/worlds/" + world_file));
+  study.conditions.push_back(condition);
+  return trialScenario(study, study.conditions.front(), 0);
+}
+
+class EmptyCorridor : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EmptyCorridor, IsTraversedWithoutTouchingAnything) {
+  ScenarioSpec scenario = paperTrialIn(GetParam());
+  scenario.world.boxes.clear();
+  Trial trial(scenario, 3);
+  const TrialRecord& r = trial.run();
+  EXPECT_EQ(r.outcome, "success") << r.collision_body << " at " << r.time_s << " s";
+  // Success means nothing was touched; pillars standing 0.25 m out of the wall leave only 5 cm
+  // beside a robot keeping td = 0.3 m, so no margin beyond that is asked for.
+  EXPECT_GT(r.min_clearance_m, 0.0);
+  // Following the right wall at TD: the path stays near the reference line on average.
+  EXPECT_LT(r.rms_reference_error_m, 0.25);
+  ASSERT_FALSE(r.trajectory.empty());
+  EXPECT_GT(r.trajectory.back().x_m, scenario.world.exit_x_m - 0.5);
+}
+
+INSTANTIATE_TEST_SUITE_P(ThreeWorlds, EmptyCorridor,
+                         ::testing::Values("paper_corridor.yaml", "narrow_doors_corridor.yaml",
+                                           "wide_pillars_corridor.yaml"),
+                         [](const auto& info) {
+                           return info.param.substr(0, info.param.find('_'));
+                         });
+
+// Fig. 7: a box on the reference line. The robot leaves the line to its left, passes the box and
+// returns to the line.
+TEST(Fig7Box, IsPassedOnTheLeftAndTheRobotReturnsToTheReferenceLine) {
+  ScenarioSpec scenario = paperTrialIn("paper_corridor.yaml");
+  auto& boxes = scenario.world.boxes;
+  const auto box = std::find_if(boxes.begin(), boxes.end(),
+                                [](const BoxSpec& b) { return b.name == "box_on_path"; });
+  ASSERT_NE(box, boxes.end());
+  scenario.randomise.box_jitter_m = 0.0;
+  // Centre the box on the line the robot's centre tracks (td from the wall to its side).
+  const double reference_y = Trial(scenario, 5).referenceLineY();
+  box->y_m = reference_y;
+  const BoxSpec on_path = *box;
+  Trial trial(scenario, 5);
+  const TrialRecord& r = trial.run();
+  ASSERT_EQ(r.outcome, "success") << r.collision_body << " at " << r.time_s << " s";
+
+  // Beside the box the robot is well to the left of the line: it turned left around it.
+  double left_of_line_at_box = -1.0;
+  for (const auto& s : r.trajectory) {
+    if (std::abs(s.x_m - on_path.x_m) < 0.2)
+      left_of_line_at_box = std::max(left_of_line_at_box, s.y_m - reference_y);
+  }
+  EXPECT_GT(left_of_line_at_box, 0.3);
+  // After the box (and before the next obstacle) it comes back within 0.1 m of the line.
+  double closest_after = 1e9;
+  for (const auto& s : r.trajectory) {
+    if (s.x_m > on_path.x_m + 0.5 && s.x_m < on_path.x_m + 3.5)
+      closest_after = std::min(closest_after, std::abs(s.y_m - reference_y));
+  }
+  EXPECT_LT(closest_after, 0.1);
+}
+
+// A wall of boxes across the whole corridor: no way through, so the trial must end as stuck or
+// collision (not a timeout spent pushing, not a crash).
+TEST(BlockedCorridor, EndsStuckOrInCollision) {
+  ScenarioSpec scenario = paperTrialIn("paper_corridor.yaml");
+  scenario.world.boxes.clear();
+  scenario.randomise.box_jitter_m = 0.0;
+  const double width = scenario.world.corridor.width_m;
+  const int count = 5;
+  for (int i = 0; i < count; ++i) {
+    BoxSpec b;
+    b.name = "blocker_" + std::to_string(i);
+    b.size_m = {0.4, width / count, 0.8};
+    b.x_m = 4.0;
+    b.y_m = -width / 2 + (i + 0.5) * width / count;
+    b.mass_kg = 200.0;  // too heavy for a Pioneer to shove aside
+    scenario.world.boxes.push_back(b);
+  }
+  scenario.success.time_limit_s = 40.0;
+  Trial trial(scenario, 9);
+  const TrialRecord& r = trial.run();
+  EXPECT_TRUE(r.outcome == "stuck" || r.outcome == "collision") << r.outcome;
+  EXPECT_LT(r.time_s, 40.0);
+  ASSERT_FALSE(r.trajectory.empty());
+  EXPECT_LT(r.trajectory.back().x_m, 4.0);
+}
+
+}  // namespace
+}  // namespace corridor::sim
