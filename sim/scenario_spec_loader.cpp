@@ -51,6 +51,50 @@ void readFields(MapReader& map, T& target, std::initializer_list<Field<T>> field
   map.rejectUnknownKeys();
 }
 
+// The node a navigation parameter was written at, as deep as the file goes along `path` (so an
+// error points at the key the user wrote, or at the nearest section that holds it).
+NodeRef deepestNode(const NodeRef& from, std::initializer_list<const char*> path) {
+  NodeRef node = from;
+  for (const char* key : path) {
+    if (!node.node().IsMap()) break;
+    MapReader map(node);
+    const auto child = map.optional(key);
+    if (!child) break;
+    node = *child;
+  }
+  return node;
+}
+
+// nav's validate() says "StructName.field: rule, got value"; this fails at that field's key.
+[[noreturn]] void failAtNavigationField(const NodeRef& navigation, const std::string& message) {
+  static const std::pair<const char*, std::vector<const char*>> kSections[] = {
+      {"FollowWallParams.", {"follow_wall"}},
+      {"NdParams.", {"nd"}},
+      {"VelocityParams.", {"velocity"}},
+      {"SkirtingLineParams.", {"perception", "lines"}},
+      {"OccupancyGridParams.", {"perception", "grid"}},
+      {"PerceptionParams.", {"perception"}},
+      {"NavigatorParams.", {}}};
+  for (const auto& [prefix, sections] : kSections) {
+    if (message.rfind(prefix, 0) != 0) continue;
+    const std::string rest = message.substr(std::string(prefix).size());
+    const std::string field = rest.substr(0, rest.find(':'));
+    NodeRef node = navigation;
+    bool complete = true;
+    for (const char* section : sections) {
+      const NodeRef next = deepestNode(node, {section});
+      complete = complete && next.keyPath() != node.keyPath();
+      node = next;
+    }
+    if (complete) {
+      const NodeRef leaf = deepestNode(node, {field.c_str()});
+      if (leaf.keyPath() != node.keyPath()) leaf.fail(rest.substr(rest.find(':') + 2));
+    }
+    node.fail(rest);
+  }
+  navigation.fail(message);
+}
+
 // Loads another spec file named by `node`, re-raising its errors unchanged (they name that file).
 template <typename Loader>
 auto loadNamed(const NodeRef& node, Loader&& loader) {
@@ -178,7 +222,7 @@ void readNavigation(const NodeRef& node, nav::NavigatorParams& n) {
   try {
     n.validate();
   } catch (const std::invalid_argument& e) {
-    node.fail(e.what());
+    failAtNavigationField(node, e.what());
   }
 }
 
@@ -227,21 +271,21 @@ ScenarioSpec readScenario(const NodeRef& root) {
   if (auto kinect = map.optional("kinect")) readKinect(*kinect, s.kinect);
   if (auto navigation = map.optional("navigation")) readNavigation(*navigation, s.navigation);
   if (s.navigation.velocity.max_linear_mps > s.robot.limits.max_speed_mps + 1e-9) {
-    map.required("navigation")
-        .fail("velocity.max_linear_mps exceeds the robot's max_speed_mps (" +
-              std::to_string(s.robot.limits.max_speed_mps) + ")");
+    deepestNode(map.required("navigation"), {"velocity", "max_linear_mps"})
+        .fail("exceeds the robot's max_speed_mps (" +
+              yaml::formatNumber(s.robot.limits.max_speed_mps) + " m/s)");
   }
   const double half_width = 0.5 * s.world.corridor.width_m;
   if (s.navigation.follow_wall.target_distance_m +
           2.0 * s.navigation.follow_wall.robot_half_width_m >=
       s.world.corridor.width_m) {
-    map.required("navigation")
-        .fail("follow_wall.target_distance_m leaves no room in a " +
-              std::to_string(s.world.corridor.width_m) + " m corridor");
+    deepestNode(map.required("navigation"), {"follow_wall", "target_distance_m"})
+        .fail("leaves no room for the robot in this " +
+              yaml::formatNumber(s.world.corridor.width_m) + " m corridor");
   }
 
   MapReader start(map.required("start"));
-  s.start.x_m = start.number("x_m", {0.0, s.world.corridor.length_m});
+  s.start.x_m = start.number("x_m", {0.0, s.world.exit_x_m, false, true});
   s.start.y_m = start.number("y_m", {-half_width, half_width});
   s.start.yaw_rad = start.angleDegOr("yaw_deg", 0.0, {-180.0, 180.0});
   start.rejectUnknownKeys();
@@ -283,6 +327,7 @@ std::string namedFile(const NodeRef& node) {
   const std::filesystem::path base = std::filesystem::path(node.file()).parent_path();
   const std::string path = (base / node.asString()).lexically_normal().string();
   std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) node.fail("is a directory, not a file: " + path);
   if (!std::filesystem::is_regular_file(path, ec)) node.fail("no such file: " + path);
   return path;
 }

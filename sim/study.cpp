@@ -61,6 +61,11 @@ StudyCondition readCondition(const NodeRef& node, const ScenarioSpec& base) {
 
 StudySpec readStudy(const NodeRef& root) {
   MapReader map(root);
+  if (!map.has("conditions") && map.has("world") && map.has("robot")) {
+    root.fail(
+        "this is a scenario file, not a study (a study names a 'scenario' and lists "
+        "'conditions'); run it with 'corridor-sim run'");
+  }
   StudySpec s;
   s.source_file = root.file();
   s.name = map.string("name");

@@ -97,6 +97,33 @@ BoxSpec readBox(const NodeRef& node, std::size_t index, const CorridorSpec& corr
   return b;
 }
 
+// Whether the footprints of two boxes overlap (separating-axis test on the two rectangles);
+// touching is allowed, interpenetrating bodies would be thrown apart by the physics.
+bool footprintsOverlap(const BoxSpec& a, const BoxSpec& b) {
+  struct Rect {
+    double cx, cy, ux, uy, hx, hy;  // centre, unit x axis, half extents
+  };
+  auto rect = [](const BoxSpec& box) {
+    return Rect{box.x_m,
+                box.y_m,
+                std::cos(box.yaw_rad),
+                std::sin(box.yaw_rad),
+                0.5 * box.size_m[0],
+                0.5 * box.size_m[1]};
+  };
+  const Rect ra = rect(a), rb = rect(b);
+  const double dx = rb.cx - ra.cx, dy = rb.cy - ra.cy;
+  for (const Rect* r : {&ra, &rb}) {
+    for (const auto& [ax, ay] : {std::pair{r->ux, r->uy}, std::pair{-r->uy, r->ux}}) {
+      auto reach = [&](const Rect& q) {
+        return q.hx * std::abs(q.ux * ax + q.uy * ay) + q.hy * std::abs(-q.uy * ax + q.ux * ay);
+      };
+      if (std::abs(dx * ax + dy * ay) >= reach(ra) + reach(rb) - 1e-9) return false;
+    }
+  }
+  return true;
+}
+
 WindowSpec readWindow(const NodeRef& node, std::size_t index, const CorridorSpec& corridor,
                       const SkirtingSpec& skirting) {
   MapReader map(node);
@@ -223,6 +250,13 @@ WorldSpec readWorld(const NodeRef& root) {
     const auto items = boxes->elements();
     for (std::size_t i = 0; i < items.size(); ++i) {
       spec.boxes.push_back(readBox(items[i], i, spec.corridor, spec.skirting));
+      for (std::size_t k = 0; k + 1 < spec.boxes.size(); ++k) {
+        if (footprintsOverlap(spec.boxes[k], spec.boxes.back())) {
+          MapReader(items[i])
+              .required("position_m")
+              .fail("the box overlaps box '" + spec.boxes[k].name + "'");
+        }
+      }
     }
   }
   if (auto windows = map.optional("windows")) {

@@ -11,6 +11,12 @@
 
 namespace corridor::sim::yaml {
 
+std::string formatNumber(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
 namespace {
 
 std::string describe(const YAML::Node& node) {
@@ -30,12 +36,6 @@ std::string describe(const YAML::Node& node) {
       break;
   }
   return "an undefined value";
-}
-
-std::string formatNumber(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
 }
 
 std::string describeBounds(const Bounds& b) {

@@ -17,6 +17,9 @@
 
 namespace corridor::sim::yaml {
 
+/// A number as messages show it: the shortest of fixed and scientific forms ("0.75", "1e-06").
+[[nodiscard]] std::string formatNumber(double value);
+
 /// Allowed interval for a number; the message names the rule when a value falls outside.
 struct Bounds {
   double min = -std::numeric_limits<double>::infinity();

@@ -47,6 +47,7 @@ corridor_test(sim_tests
   LIBS corridor_sim)
 corridor_test(tools_tests
   SOURCES
+    tools/bad_input_catalogue_test.cpp
     tools/study_progress_test.cpp
     tools/validate_cli_test.cpp
     ${PROJECT_SOURCE_DIR}/tools/study_progress.cpp

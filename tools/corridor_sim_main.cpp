@@ -3,7 +3,10 @@
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
+#include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <iostream>
 #include <limits>
 #include <numbers>
@@ -15,6 +18,24 @@
 #include "tools/validate_command.h"
 
 namespace {
+
+// CLI11 reads "nan" and "inf" as numbers; a pose or a speed must be finite.
+const CLI::Validator kFinite(
+    [](std::string& text) -> std::string {
+      const double value = std::strtod(text.c_str(), nullptr);
+      return std::isfinite(value) ? "" : "must be a finite number, got " + text;
+    },
+    "FINITE");
+
+// CLI11 wraps "-5" into a huge unsigned seed; a seed is a whole number from 0.
+const CLI::Validator kSeed(
+    [](std::string& text) -> std::string {
+      std::uint64_t value = 0;
+      const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+      const bool whole = error == std::errc() && end == text.data() + text.size();
+      return whole ? "" : "must be a whole number from 0 to 2^64 - 1, got " + text;
+    },
+    "SEED");
 
 constexpr int kBadInput = 2;
 
@@ -39,14 +60,24 @@ int main(int argc, char** argv) {
       "Hold one (v, w) command in a world, open loop, with Bullet physics; report the end");
   drive->add_option("world", drive_options.world_file, "world YAML")->required();
   drive->add_option("robot", drive_options.robot_file, "robot YAML")->required();
-  drive->add_option("--v", drive_options.linear_mps, "forward speed, m/s")->capture_default_str();
-  drive->add_option("--w", drive_options.angular_radps, "turn rate, rad/s")->capture_default_str();
+  drive->add_option("--v", drive_options.linear_mps, "forward speed, m/s")
+      ->capture_default_str()
+      ->check(kFinite);
+  drive->add_option("--w", drive_options.angular_radps, "turn rate, rad/s")
+      ->capture_default_str()
+      ->check(kFinite);
   drive->add_option("--seconds", drive_options.duration_s, "simulated duration, s")
       ->check(CLI::Range(0.0, 3600.0))
-      ->capture_default_str();
-  drive->add_option("--start-x", drive_options.start_x_m, "start x, m (default: the entrance)");
-  drive->add_option("--start-y", drive_options.start_y_m, "start y, m")->capture_default_str();
-  drive->add_option("--start-yaw-deg", yaw_deg, "start heading, deg")->capture_default_str();
+      ->capture_default_str()
+      ->check(kFinite);
+  drive->add_option("--start-x", drive_options.start_x_m, "start x, m (default: the entrance)")
+      ->check(kFinite);
+  drive->add_option("--start-y", drive_options.start_y_m, "start y, m")
+      ->capture_default_str()
+      ->check(kFinite);
+  drive->add_option("--start-yaw-deg", yaw_deg, "start heading, deg")
+      ->capture_default_str()
+      ->check(kFinite);
   drive->add_option("--trajectory", drive_options.trajectory_csv,
                     "write the 10 Hz trajectory (truth and odometry) to this CSV file");
 
@@ -60,9 +91,15 @@ int main(int argc, char** argv) {
       ->required();
   capture->add_option("--lighting", capture_options.lighting_file,
                       "lighting preset YAML (scenarios/lighting/*.yaml; default: ambient only)");
-  capture->add_option("--x", capture_options.x_m, "robot x, m")->capture_default_str();
-  capture->add_option("--y", capture_options.y_m, "robot y, m")->capture_default_str();
-  capture->add_option("--yaw-deg", capture_yaw_deg, "robot heading, deg")->capture_default_str();
+  capture->add_option("--x", capture_options.x_m, "robot x, m")
+      ->capture_default_str()
+      ->check(kFinite);
+  capture->add_option("--y", capture_options.y_m, "robot y, m")
+      ->capture_default_str()
+      ->check(kFinite);
+  capture->add_option("--yaw-deg", capture_yaw_deg, "robot heading, deg")
+      ->capture_default_str()
+      ->check(kFinite);
   capture->add_option("--resolution", capture_options.resolution, "vga or qvga")
       ->check(CLI::IsMember({"vga", "qvga"}))
       ->capture_default_str();
@@ -71,7 +108,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   bool no_faults = false;
   capture->add_flag("--no-faults", no_faults, "ideal depth: every Kinect fault off");
-  capture->add_option("--seed", capture_options.seed, "noise seed")->capture_default_str();
+  capture->add_option("--seed", capture_options.seed, "noise seed")
+      ->capture_default_str()
+      ->check(kSeed);
   capture->add_option("--out", capture_options.out_dir, "output folder")->required();
 
   corridor::tools::RunOptions run_options;
@@ -84,7 +123,7 @@ int main(int argc, char** argv) {
   run->add_option("--condition", run_options.condition,
                   "with a study file: replay that condition's trial whose seed is --seed");
   auto* run_seed_option =
-      run->add_option("--seed", run_seed, "trial seed (default: the scenario's)");
+      run->add_option("--seed", run_seed, "trial seed (default: the scenario's)")->check(kSeed);
   run->add_option("--out", run_options.out_dir, "write trial.json and trajectory.csv here");
   run->add_flag("--json", run_options.json, "print the trial's trials.jsonl object");
 
@@ -126,13 +165,6 @@ int main(int argc, char** argv) {
   }
   if (validate->parsed()) return corridor::tools::runValidate(validate_files, std::cerr);
   if (drive->parsed()) {
-    for (const double value : {drive_options.linear_mps, drive_options.angular_radps,
-                               drive_options.start_y_m, yaw_deg}) {
-      if (!std::isfinite(value)) {
-        std::cerr << "corridor-sim: drive: every number must be finite\n";
-        return kBadInput;
-      }
-    }
     drive_options.start_yaw_rad = yaw_deg * std::numbers::pi / 180.0;
     return corridor::tools::runDrive(drive_options, std::cout, std::cerr);
   }
@@ -147,12 +179,6 @@ int main(int argc, char** argv) {
   if (merge->parsed())
     return corridor::tools::runMergeCommand(merge_dirs, merge_out, std::cout, std::cerr);
   if (capture->parsed()) {
-    for (const double value : {capture_options.x_m, capture_options.y_m, capture_yaw_deg}) {
-      if (!std::isfinite(value)) {
-        std::cerr << "corridor-sim: capture: every number must be finite\n";
-        return kBadInput;
-      }
-    }
     capture_options.yaw_rad = capture_yaw_deg * std::numbers::pi / 180.0;
     capture_options.faults = !no_faults;
     return corridor::tools::runCapture(capture_options, std::cout, std::cerr);

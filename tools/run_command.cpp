@@ -41,9 +41,16 @@ int runTrialCommand(const RunOptions& options, std::ostream& out, std::ostream& 
       const sim::StudySpec study = sim::loadStudySpec(options.scenario_file);
       const sim::StudyCondition* chosen = nullptr;
       for (const auto& c : study.conditions) chosen = c.name == options.condition ? &c : chosen;
-      if (chosen == nullptr || !options.seed) {
-        errors
-            << "corridor-sim: run: a study needs --condition (one of its conditions) and --seed\n";
+      if (options.condition.empty() || !options.seed) {
+        errors << "corridor-sim: run: a study file needs --condition NAME and --seed S (as "
+                  "recorded in its trials.jsonl)\n";
+        return 2;
+      }
+      if (chosen == nullptr) {
+        std::string names;
+        for (const auto& c : study.conditions) names += (names.empty() ? "" : ", ") + c.name;
+        errors << "corridor-sim: --condition " << options.condition
+               << ": the study has no such condition (it has " << names << ")\n";
         return 2;
       }
       index = -1;

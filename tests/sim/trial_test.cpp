@@ -76,7 +76,7 @@ TEST_F(BadScenario, EveryMistakeIsNamed) {
               "inside or against box 'box_on_path'");
   expectError(
       kHead + "navigation: {follow_wall: {target_distance_m: 2.2}}\nstart: {x_m: 1, y_m: -0.65}\n",
-      5, "navigation", "leaves no room");
+      5, "navigation.follow_wall.target_distance_m", "leaves no room");
   expectError(kHead + "kinect: {resolution: xga}\nstart: {x_m: 1, y_m: -0.65}\n", 5,
               "kinect.resolution", "must be one of vga, qvga");
   expectError(kHead + "navigation: {nd: {sectors: 2}}\nstart: {x_m: 1, y_m: -0.65}\n", 5,

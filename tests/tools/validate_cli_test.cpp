@@ -1,57 +1,25 @@
 // Runs the real corridor-sim binary, as a user would, and checks exit codes and messages.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include "tests/tools/cli_runner.h"
+
 namespace {
 
-const std::string kSource = CORRIDOR_SOURCE_DIR;
-const std::string kExe = CORRIDOR_SIM_EXE;
+using corridor::testing::kSource;
+using Result = corridor::testing::CliResult;
 
-struct Result {
-  int status = -1;
-  std::string output;  // stdout and stderr together
-};
-
-Result run(const std::string& arguments) {
-  Result result;
-  const std::string command = kExe + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    result.output.append(buffer.data(), n);
-  const int raw = pclose(pipe);
-  result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return result;
+Result run(const std::string& arguments) { return corridor::testing::runCli(arguments); }
+std::string readAll(const std::filesystem::path& path) {
+  return corridor::testing::readWholeFile(path);
 }
 
-class ValidateCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("corridor_validate_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    const auto path = dir_ / name;
-    std::ofstream(path, std::ios::binary) << text;
-    return path.string();
-  }
-  std::filesystem::path dir_;
-};
+class ValidateCli : public corridor::testing::ScratchFolderTest {};
 
 TEST_F(ValidateCli, ShippedFilesAreValidAndPrintNothing) {
   const Result r =
@@ -156,13 +124,6 @@ TEST_F(ValidateCli, CaptureWritesAFrameThatReadsBack) {
                          "/worlds/robots/pioneer2at.yaml --resolution xga --out " + out);
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.output.find("--resolution"), std::string::npos) << bad.output;
-}
-
-std::string readAll(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 TEST_F(ValidateCli, StudyShardsMergeIntoTheUnshardedBytes) {

@@ -1,0 +1,68 @@
+// Runs the real corridor-sim binary, as a user would, in a scratch folder of the test's own.
+#pragma once
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace corridor::testing {
+
+inline const std::string kSource = CORRIDOR_SOURCE_DIR;
+inline const std::string kExe = CORRIDOR_SIM_EXE;
+
+/// What a command did: its exit status (-1 when it died of a signal) and what it printed.
+struct CliResult {
+  int status = -1;
+  std::string output;  ///< stdout and stderr together
+};
+
+/// Runs `corridor-sim ARGUMENTS` through the shell and waits for it.
+inline CliResult runCli(const std::string& arguments) {
+  CliResult result;
+  const std::string command = kExe + " " + arguments + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    result.output.append(buffer.data(), n);
+  const int raw = pclose(pipe);
+  result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return result;
+}
+
+/// The whole content of a file ("" when it cannot be read).
+inline std::string readWholeFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// A fixture with a scratch folder named after the test, removed afterwards.
+class ScratchFolderTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("corridor_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  /// Writes `text` (any bytes) to the scratch file `name` and returns its path.
+  std::string write(const std::string& name, const std::string& text) {
+    const auto path = dir_ / name;
+    std::ofstream(path, std::ios::binary) << text;
+    return path.string();
+  }
+  std::filesystem::path dir_;
+};
+
+}  // namespace corridor::testing
