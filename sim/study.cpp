@@ -118,8 +118,7 @@ ScenarioSpec trialScenario(const StudySpec& study, const StudyCondition& conditi
   return scenario;
 }
 
-std::vector<TrialRecord> runStudy(const StudySpec& study, int threads, int shard, int shards,
-                                  const std::function<void(const TrialRecord&, double)>& progress) {
+std::vector<TrialRecord> runStudy(const StudySpec& study, const StudyRunOptions& options) {
   // Every trial and its seed is fixed here, on the calling thread, before any runs.
   struct Job {
     const StudyCondition* condition;
@@ -129,33 +128,52 @@ std::vector<TrialRecord> runStudy(const StudySpec& study, int threads, int shard
   std::vector<Job> jobs;
   for (const auto& condition : study.conditions) {
     for (int i = 0; i < study.trials; ++i) {
-      if (shardOwns(i, shard, shards))
-        jobs.push_back({&condition, i, trialSeed(study.seed, condition.name, i)});
+      if (!shardOwns(i, options.shard, options.shards)) continue;
+      if (options.skip && options.skip(condition.name, i)) continue;
+      jobs.push_back({&condition, i, trialSeed(study.seed, condition.name, i)});
     }
   }
   std::vector<TrialRecord> records(jobs.size());
+  std::vector<char> ran(jobs.size(), 0);
   std::atomic<std::size_t> next{0};
   std::mutex progress_mutex;
+  auto stopped = [&] { return options.stop != nullptr && options.stop->load(); };
   auto worker = [&] {
-    for (std::size_t j = next++; j < jobs.size(); j = next++) {
+    for (std::size_t j = next++; j < jobs.size() && !stopped(); j = next++) {
       const auto start = std::chrono::steady_clock::now();
       Trial trial(trialScenario(study, *jobs[j].condition, jobs[j].index), jobs[j].seed,
                   jobs[j].condition->name, jobs[j].index);
       records[j] = trial.run();
+      ran[j] = 1;
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (progress) {
+      if (options.progress) {
         const std::lock_guard<std::mutex> lock(progress_mutex);
-        progress(records[j], seconds);
+        options.progress(records[j], seconds);
       }
     }
   };
   std::vector<std::thread> pool;
-  const int extra = std::max(0, std::min<int>(threads, static_cast<int>(jobs.size())) - 1);
+  const int extra = std::max(0, std::min<int>(options.threads, static_cast<int>(jobs.size())) - 1);
   for (int t = 0; t < extra; ++t) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
-  return records;  // jobs were listed in canonical order
+  std::vector<TrialRecord> finished;  // jobs were listed in canonical order
+  finished.reserve(records.size());
+  for (std::size_t j = 0; j < records.size(); ++j) {
+    if (ran[j] != 0) finished.push_back(std::move(records[j]));
+  }
+  return finished;
+}
+
+std::vector<TrialRecord> runStudy(const StudySpec& study, int threads, int shard, int shards,
+                                  const std::function<void(const TrialRecord&, double)>& progress) {
+  StudyRunOptions options;
+  options.threads = threads;
+  options.shard = shard;
+  options.shards = shards;
+  options.progress = progress;
+  return runStudy(study, options);
 }
 
 }  // namespace corridor::sim

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -41,6 +42,25 @@ std::uint64_t trialSeed(std::uint64_t study_seed, const std::string& condition, 
 /// the start kept at the same distance from the followed wall and TD_o set to that corridor's
 /// width.
 ScenarioSpec trialScenario(const StudySpec& study, const StudyCondition& condition, int index);
+
+/// How runStudy runs: threads, the shard, trials to leave out (already done, when resuming), a
+/// stop flag (set from a signal handler) and a progress callback.
+struct StudyRunOptions {
+  int threads = 1;
+  int shard = 0;
+  int shards = 1;
+  /// Trials for which this returns true are not run (may be empty: run every trial).
+  std::function<bool(const std::string& condition, int index)> skip;
+  /// Once this is true no further trial starts; the ones running finish (may be null).
+  const std::atomic<bool>* stop = nullptr;
+  /// Called after each trial, one call at a time, with the record and the trial's wall time.
+  std::function<void(const TrialRecord&, double)> progress;
+};
+
+/// Runs the study's trials that `options` selects and returns the records of those that ran to
+/// their end, in canonical order (conditions as listed, then trial index): the same bytes for
+/// any thread count.
+std::vector<TrialRecord> runStudy(const StudySpec& study, const StudyRunOptions& options);
 
 /// Runs the trials of the study that shard `shard` of `shards` owns (index % shards == shard) on
 /// `threads` threads and returns their records in canonical order (conditions as listed, then

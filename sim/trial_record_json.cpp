@@ -162,7 +162,9 @@ TrialRecord trialRecordFromJson(const std::string& line) {
   return r;
 }
 
-std::vector<TrialRecord> readTrialsJsonl(const std::string& path) {
+namespace {
+
+std::vector<TrialRecord> readTrialLines(const std::string& path, bool* dropped_truncated_line) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open for reading");
   const std::string contents((std::istreambuf_iterator<char>(in)),
@@ -183,6 +185,10 @@ std::vector<TrialRecord> readTrialsJsonl(const std::string& path) {
     } catch (const std::runtime_error& e) {
       const std::string prefix = path + ":" + std::to_string(line_number) + ": ";
       // An interrupted writer leaves exactly this: a last line without its newline.
+      if (last_unterminated && dropped_truncated_line != nullptr) {
+        *dropped_truncated_line = true;
+        break;
+      }
       if (last_unterminated) {
         throw std::runtime_error(
             prefix + "last line is truncated (no final newline, does not parse): " + e.what());
@@ -193,6 +199,17 @@ std::vector<TrialRecord> readTrialsJsonl(const std::string& path) {
     begin = end + 1;
   }
   return records;
+}
+
+}  // namespace
+
+std::vector<TrialRecord> readTrialsJsonl(const std::string& path) {
+  return readTrialLines(path, nullptr);
+}
+
+std::vector<TrialRecord> readTrialsJournal(const std::string& path, bool& dropped_truncated_line) {
+  dropped_truncated_line = false;
+  return readTrialLines(path, &dropped_truncated_line);
 }
 
 void appendTrialLine(std::ofstream& out, const TrialRecord& record) {

@@ -27,6 +27,12 @@ namespace corridor::sim {
 /// be read.
 [[nodiscard]] std::vector<TrialRecord> readTrialsJsonl(const std::string& path);
 
+/// Reads a journal that appendTrialLine wrote, as readTrialsJsonl does, except that a truncated
+/// last line (the one being written when the run was killed) is dropped and reported through
+/// `dropped_truncated_line` instead of failing.
+[[nodiscard]] std::vector<TrialRecord> readTrialsJournal(const std::string& path,
+                                                         bool& dropped_truncated_line);
+
 /// Appends the record's line and a newline and flushes, so that a run killed mid-study loses at
 /// most the line being written. Throws std::runtime_error if the stream fails.
 void appendTrialLine(std::ofstream& out, const TrialRecord& record);

@@ -49,6 +49,7 @@ corridor_test(tools_tests
   SOURCES
     tools/bad_input_catalogue_test.cpp
     tools/study_progress_test.cpp
+    tools/study_resume_test.cpp
     tools/validate_cli_test.cpp
     ${PROJECT_SOURCE_DIR}/tools/study_progress.cpp
   LIBS corridor_sim)

@@ -130,14 +130,21 @@ int main(int argc, char** argv) {
   corridor::tools::StudyOptions study_options;
   auto* study = app.add_subcommand(
       "study", "Run a Monte Carlo study; write trials.jsonl, summary.csv, report.md");
-  study->add_option("study", study_options.study_file, "study YAML")->required();
+  study->add_option("study", study_options.study_file, "study YAML");
   study->add_option("--threads", study_options.threads, "trials in parallel (default: every core)")
       ->check(CLI::Range(1, 256));
   study->add_option("--shard", study_options.shard, "K/N: run only the trials whose index % N == K")
       ->capture_default_str();
   study->add_option("--trials", study_options.trials, "trials per condition (default: the study's)")
       ->check(CLI::Range(1, 1000000));
-  study->add_option("--out", study_options.out_dir, "output folder")->required();
+  auto* study_out = study->add_option("--out", study_options.out_dir, "output folder");
+  study
+      ->add_option("--resume", study_options.resume_dir,
+                   "finish a stopped study in its output folder (runs only the missing trials)")
+      ->excludes(study_out)
+      ->excludes("study")
+      ->excludes("--trials")
+      ->excludes("--shard");
 
   std::vector<std::string> merge_dirs;
   std::string merge_out;

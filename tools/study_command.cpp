@@ -1,14 +1,20 @@
 #include "tools/study_command.h"
 
+#include <signal.h>
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 
+#include <atomic>
 #include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 #include "sim/spec_error.h"
 #include "sim/study.h"
@@ -22,11 +28,18 @@ namespace corridor::tools {
 
 namespace {
 
+// Each finished trial is appended here while a study runs; removed once trials.jsonl is written.
+constexpr char kJournal[] = "trials.journal.jsonl";
+
 // What merge needs to rebuild the report: the study's name, its conditions in order, the paper.
+// Also what resume needs: the study file and the options it ran with.
 struct StudyMeta {
   std::string name;
   std::vector<std::string> conditions;
   std::map<std::string, sim::PaperCount> paper;
+  std::string study_file;  // absolute; "" after a merge
+  int trials = 0;          // per condition
+  std::string shard = "0/1";
 };
 
 std::string metaJson(const StudyMeta& meta) {
@@ -37,6 +50,9 @@ std::string metaJson(const StudyMeta& meta) {
   for (const auto& [name, count] : meta.paper)
     paper[name] = {{"successes", count.successes}, {"trials", count.trials}};
   j["paper"] = paper;
+  j["study_file"] = meta.study_file;
+  j["trials"] = meta.trials;
+  j["shard"] = meta.shard;
   return j.dump(2) + "\n";
 }
 
@@ -51,6 +67,9 @@ StudyMeta readMeta(const std::string& path) {
   for (const auto& [name, count] : j.at("paper").items()) {
     meta.paper[name] = {count.at("successes").get<int>(), count.at("trials").get<int>()};
   }
+  meta.study_file = j.value("study_file", "");
+  meta.trials = j.value("trials", 0);
+  meta.shard = j.value("shard", "0/1");
   return meta;
 }
 
@@ -66,25 +85,136 @@ void writeResults(const std::filesystem::path& dir, const StudyMeta& meta,
   sim::writeFileAtomically((dir / "study.json").string(), metaJson(meta));
 }
 
+// Set by SIGINT/SIGTERM: no new trial starts, the running ones finish, the results are written.
+std::atomic<bool> g_stop_requested{false};
+std::atomic<int> g_stop_signal{0};
+
+extern "C" void requestStop(int signal_number) {
+  g_stop_signal.store(signal_number);
+  g_stop_requested.store(true);
+  constexpr char kMessage[] =
+      "\ncorridor-sim: stopping after the running trials (again to quit at once; finished trials "
+      "are kept)\n";
+  [[maybe_unused]] const auto written = ::write(STDERR_FILENO, kMessage, sizeof kMessage - 1);
+}
+
+// Installs requestStop for SIGINT and SIGTERM while a study runs; the first signal re-arms the
+// default action, so a second one ends the process (the journal still holds every finished
+// trial).
+class StopOnSignal {
+ public:
+  StopOnSignal() {
+    g_stop_requested.store(false);
+    g_stop_signal.store(0);
+    struct sigaction action {};
+    action.sa_handler = requestStop;
+    action.sa_flags = SA_RESETHAND;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &old_int_);
+    sigaction(SIGTERM, &action, &old_term_);
+  }
+  ~StopOnSignal() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopOnSignal(const StopOnSignal&) = delete;
+  StopOnSignal& operator=(const StopOnSignal&) = delete;
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
+
+// The trials a resumed study already has: its trials.jsonl and the journal of the run that was
+// stopped. Each must belong to this study (condition, index within the trial count and shard,
+// and the seed the study derives for it).
+std::vector<sim::TrialRecord> finishedTrials(const std::filesystem::path& dir,
+                                             const sim::StudySpec& study, int shard, int shards,
+                                             std::ostream& out) {
+  std::vector<sim::TrialRecord> all;
+  if (std::filesystem::exists(dir / "trials.jsonl"))
+    all = sim::readTrialsJsonl((dir / "trials.jsonl").string());
+  if (std::filesystem::exists(dir / kJournal)) {
+    bool dropped = false;
+    for (auto& r : sim::readTrialsJournal((dir / kJournal).string(), dropped))
+      all.push_back(std::move(r));
+    if (dropped) out << "ignored the last journal line, cut short when the run was stopped\n";
+  }
+  std::map<std::pair<std::string, int>, sim::TrialRecord> unique;
+  std::set<std::string> names;
+  for (const auto& c : study.conditions) names.insert(c.name);
+  for (auto& r : all) {
+    if (names.count(r.condition) == 0 || r.trial < 0 || r.trial >= study.trials ||
+        !sim::shardOwns(r.trial, shard, shards) ||
+        r.seed != sim::trialSeed(study.seed, r.condition, r.trial)) {
+      throw std::runtime_error((dir / "trials.jsonl").string() + ": trial " + r.condition + " #" +
+                               std::to_string(r.trial) +
+                               " does not belong to this study (was the study file changed?)");
+    }
+    unique[{r.condition, r.trial}] = std::move(r);  // the journal repeats what trials.jsonl has
+  }
+  std::vector<sim::TrialRecord> records;
+  for (auto& [key, r] : unique) records.push_back(std::move(r));
+  std::vector<std::string> order;
+  for (const auto& c : study.conditions) order.push_back(c.name);
+  return sim::mergeTrials({records}, order);
+}
+
 }  // namespace
 
 int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream& errors) {
+  // A resumed study runs as it was first asked to: its file, trial count and shard are in
+  // study.json.
+  StudyOptions asked = options;
+  const bool resuming = !options.resume_dir.empty();
+  if (resuming) {
+    try {
+      const StudyMeta before =
+          readMeta((std::filesystem::path(options.resume_dir) / "study.json").string());
+      if (before.study_file.empty()) {
+        errors << "corridor-sim: --resume " << options.resume_dir
+               << ": this folder was merged from shards; resume each shard's folder instead\n";
+        return 2;
+      }
+      asked.study_file = before.study_file;
+      asked.trials = before.trials;
+      asked.shard = before.shard;
+      asked.out_dir = options.resume_dir;
+    } catch (const std::exception& e) {
+      errors << "corridor-sim: --resume: " << e.what() << '\n';
+      return 2;
+    }
+  } else if (asked.study_file.empty() || asked.out_dir.empty()) {
+    errors << "corridor-sim: study: give a STUDY file and --out DIR, or --resume DIR\n";
+    return 2;
+  }
   int shard = 0, shards = 1;
   try {
-    std::tie(shard, shards) = sim::parseShard(options.shard);
+    std::tie(shard, shards) = sim::parseShard(asked.shard);
   } catch (const std::invalid_argument& e) {
     errors << "corridor-sim: " << e.what() << '\n';
     return 2;
   }
   sim::StudySpec study;
   try {
-    study = sim::loadStudySpec(options.study_file);
+    study = sim::loadStudySpec(asked.study_file);
   } catch (const sim::SpecError& e) {
     errors << e.what() << '\n';
     return 2;
   }
-  if (options.trials > 0) study.trials = options.trials;
-  if (!makeOutputFolder(options.out_dir, errors)) return 2;
+  if (asked.trials > 0) study.trials = asked.trials;
+  const std::filesystem::path dir(asked.out_dir);
+  std::vector<sim::TrialRecord> previous;
+  if (resuming) {
+    try {
+      previous = finishedTrials(dir, study, shard, shards, out);
+    } catch (const std::exception& e) {
+      errors << "corridor-sim: --resume: " << e.what() << '\n';
+      return 2;
+    }
+  } else if (!makeOutputFolder(asked.out_dir, errors)) {
+    return 2;
+  }
   const int threads = options.threads > 0
                           ? options.threads
                           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -95,36 +225,80 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
     meta.conditions.push_back(c.name);
     if (c.paper.successes >= 0) meta.paper[c.name] = c.paper;
   }
-  nlohmann::ordered_json timing;
-  timing["threads"] = threads;
-  nlohmann::ordered_json per_trial = nlohmann::ordered_json::array();
+  meta.study_file = std::filesystem::absolute(asked.study_file).lexically_normal().string();
+  meta.trials = study.trials;
+  meta.shard = std::to_string(shard) + "/" + std::to_string(shards);
+  std::set<std::pair<std::string, int>> done;
+  for (const auto& r : previous) done.insert({r.condition, r.trial});
+
   int total = 0;
   for (int i = 0; i < study.trials; ++i) total += sim::shardOwns(i, shard, shards) ? 1 : 0;
   total *= static_cast<int>(study.conditions.size());
-  StudyProgress progress(total, errors, options.progress_on_terminal);
-  const auto start = std::chrono::steady_clock::now();
-  const auto elapsed_s = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
-  const auto records =
-      sim::runStudy(study, threads, shard, shards, [&](const sim::TrialRecord& r, double seconds) {
-        progress.trialDone(r, elapsed_s());
-        per_trial.push_back({{"condition", r.condition},
-                             {"trial", r.trial},
-                             {"wall_s", seconds},
-                             {"sim_s", r.time_s}});
-      });
-  progress.finish();
-  timing["total_wall_s"] = elapsed_s();
+  total -= static_cast<int>(previous.size());
+  if (resuming)
+    out << "resuming " << study.name << ": " << previous.size() << " trials done, " << total
+        << " to run\n";
+
+  nlohmann::ordered_json timing;
+  timing["threads"] = threads;
+  timing["resumed"] = resuming;
+  nlohmann::ordered_json per_trial = nlohmann::ordered_json::array();
+  std::vector<sim::TrialRecord> fresh;
+  try {
+    // study.json first, so that a run killed at any moment can be resumed.
+    sim::writeFileAtomically((dir / "study.json").string(), metaJson(meta));
+    std::ofstream journal(dir / kJournal,
+                          resuming ? std::ios::binary | std::ios::app : std::ios::binary);
+    if (!journal) throw std::runtime_error((dir / kJournal).string() + ": cannot write");
+    StudyProgress progress(total, errors, options.progress_on_terminal);
+    const auto start = std::chrono::steady_clock::now();
+    const auto elapsed_s = [&] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    sim::StudyRunOptions run;
+    run.threads = threads;
+    run.shard = shard;
+    run.shards = shards;
+    run.skip = [&](const std::string& condition, int index) {
+      return done.count({condition, index}) != 0;
+    };
+    run.stop = &g_stop_requested;
+    run.progress = [&](const sim::TrialRecord& r, double seconds) {
+      sim::appendTrialLine(journal, r);
+      progress.trialDone(r, elapsed_s());
+      per_trial.push_back({{"condition", r.condition},
+                           {"trial", r.trial},
+                           {"wall_s", seconds},
+                           {"sim_s", r.time_s}});
+    };
+    {
+      const StopOnSignal stop_on_signal;
+      fresh = sim::runStudy(study, run);
+    }
+    progress.finish();
+    timing["total_wall_s"] = elapsed_s();
+  } catch (const std::exception& e) {
+    errors << "corridor-sim: study: " << e.what() << '\n';
+    return 2;
+  }
   timing["trials"] = per_trial;
 
-  const std::filesystem::path dir(options.out_dir);
+  std::vector<std::string> order(meta.conditions);
+  const auto records = sim::mergeTrials({previous, fresh}, order);
   writeResults(dir, meta, records);
   sim::writeFileAtomically((dir / "timing.json").string(), timing.dump(2) + "\n");
-  out << study.name << ": " << progress.successes() << " of " << records.size()
-      << " trials succeeded\n";
+  std::filesystem::remove(dir / kJournal);  // trials.jsonl now holds every finished trial
+  int successes = 0;
+  for (const auto& r : records) successes += r.outcome == "success" ? 1 : 0;
+  out << study.name << ": " << successes << " of " << records.size() << " trials succeeded\n";
   out << "wrote trials.jsonl, summary.csv, report.md, study.json and timing.json in "
-      << options.out_dir << '\n';
+      << asked.out_dir << '\n';
+  if (g_stop_requested.load()) {
+    out << "stopped before the end: " << records.size() << " of "
+        << records.size() + static_cast<std::size_t>(total) - fresh.size()
+        << " trials done; finish with: corridor-sim study --resume " << asked.out_dir << '\n';
+    return 128 + g_stop_signal.load();
+  }
   return 0;
 }
 
@@ -138,6 +312,8 @@ int runMergeCommand(const std::vector<std::string>& shard_dirs, const std::strin
       const StudyMeta m = readMeta((dir / "study.json").string());
       if (i == 0) {
         meta = m;
+        meta.study_file.clear();  // a merged folder cannot be resumed as one run
+        meta.shard = "0/1";
       } else if (m.name != meta.name || m.conditions != meta.conditions) {
         errors << shard_dirs[i] << ": comes from another study than " << shard_dirs[0] << '\n';
         return 2;

@@ -13,13 +13,18 @@ struct StudyOptions {
   std::string shard = "0/1";  ///< K/N: run the trials whose index % N == K
   int trials = 0;             ///< 0: as the study says; otherwise this many per condition
   std::string out_dir;
+  /// A stopped study's output folder: run only its missing trials (study, trials and shard come
+  /// from its study.json; study_file, out_dir, trials and shard are then ignored).
+  std::string resume_dir;
   /// Whether `errors` is a terminal: one progress line kept up to date, else one line per trial.
   bool progress_on_terminal = false;
 };
 
-/// Runs the study, reporting progress on `errors`, and writes trials.jsonl, summary.csv, report.md,
-/// study.json (what merge needs) and timing.json (wall-clock times, kept apart so that equal seeds
-/// give equal bytes elsewhere). Returns 0, or 2 for a bad input (one line on `errors`).
+/// Runs the study (or resumes one), reporting progress on `errors`; SIGINT and SIGTERM stop it
+/// after the running trials, keeping every finished one (exit 128 + the signal). Writes
+/// trials.jsonl, summary.csv, report.md, study.json (what merge needs) and timing.json (wall-clock
+/// times, kept apart so that equal seeds give equal bytes elsewhere). Returns 0, or 2 for a bad
+/// input (one line on `errors`).
 int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream& errors);
 
 /// `corridor-sim merge DIR... --out DIR`: joins shard folders into one, as if run unsharded.
