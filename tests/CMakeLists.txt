@@ -30,6 +30,7 @@ corridor_test(nav_tests
 corridor_test(sensors_tests SOURCES sensors/kinect_intrinsics_test.cpp sensors/kinect_test.cpp LIBS corridor_sensors)
 corridor_test(sim_tests
   SOURCES
+    sim/closed_loop_test.cpp
     sim/corridor_solids_test.cpp
     sim/depth_export_test.cpp
     sim/drive_limiter_test.cpp
@@ -51,7 +52,14 @@ corridor_test(render_tests
     sim/render/rgb_image_test.cpp
     sim/render/sweep_plot_test.cpp
   LIBS corridor_render)
-corridor_test(tools_tests SOURCES tools/validate_cli_test.cpp LIBS corridor_sim)
+corridor_test(tools_tests
+  SOURCES
+    tools/bad_input_catalogue_test.cpp
+    tools/study_progress_test.cpp
+    tools/study_resume_test.cpp
+    tools/validate_cli_test.cpp
+    ${PROJECT_SOURCE_DIR}/tools/study_progress.cpp
+  LIBS corridor_sim)
 add_dependencies(tools_tests corridor-sim)
 
 add_test(NAME DependencyRule

@@ -89,7 +89,7 @@ TEST_F(BadStudy, EverySweepMistakeIsNamed) {
 TEST_F(BadStudy, ConditionNavigationIsCheckedAsTheScenariosIs) {
   expectError(
       kHead + "conditions:\n  - name: a\n    navigation: {velocity: {max_linear_mps: 0.9}}\n", 6,
-      "conditions[0].navigation", "exceeds the robot's max_speed_mps");
+      "conditions[0].navigation.velocity.max_linear_mps", "exceeds the robot's max_speed_mps");
   expectError(kHead + "conditions:\n  - name: a\n    navigation: {velocity: {max_speed: 0.5}}\n", 6,
               "conditions[0].navigation.velocity.max_speed", "unknown key");
   expectError(kHead + "conditions:\n  - name: a\n    navigation: {nd: {sectors: 2}}\n", 6,
