@@ -36,6 +36,10 @@ std::string_view name(NavStatus status) {
       return "no_valley";
     case NavStatus::kLostWalls:
       return "lost_walls";
+    case NavStatus::kBlind:
+      return "blind";
+    case NavStatus::kBadOdometry:
+      return "bad_odometry";
   }
   return "unknown";
 }
@@ -55,17 +59,46 @@ void Navigator::reset() {
   follow_wall_.reset();
 }
 
+bool Navigator::finitePose(const Pose2& pose) {
+  return std::isfinite(pose.x_m) && std::isfinite(pose.y_m) && std::isfinite(pose.yaw_rad);
+}
+
+void Navigator::stopForBadOdometry(double stamp_s) {
+  reset();
+  // Fields set one by one: the output's buffers are kept for the frames that follow.
+  output_.stamp_s = stamp_s;
+  output_.perception_status = PerceptionStatus::kEmptyFrame;
+  output_.left = SkirtingLine{};
+  output_.right = SkirtingLine{};
+  output_.status = NavStatus::kBadOdometry;
+  output_.command = {0.0, 0.0};
+}
+
 const NavigatorOutput& Navigator::step(const DepthFrame& frame, const CameraMount& nominal,
                                        const Pose2& odometry_pose) {
+  if (!finitePose(odometry_pose)) {
+    stopForBadOdometry(frame.stamp_s);
+    return output_;
+  }
   const PerceptionResult& seen = perception_.process(frame, nominal, odometry_pose);
   control(seen.left, seen.right, seen.obstacle_grid, odometry_pose, frame.stamp_s);
   output_.perception_status = seen.status;
+  // Without a floor the nominal mount still places obstacles; with no depth at all nothing is
+  // known ahead, and the Kinect is blind below 0.5 m: driving on would be driving blind.
+  if (seen.status == PerceptionStatus::kEmptyFrame && output_.status != NavStatus::kLostWalls) {
+    output_.status = NavStatus::kBlind;
+    output_.command = {0.0, 0.0};
+  }
   return output_;
 }
 
 const NavigatorOutput& Navigator::control(const SkirtingLine& left, const SkirtingLine& right,
                                           const OccupancyGrid& obstacles,
                                           const Pose2& odometry_pose, double stamp_s) {
+  if (!finitePose(odometry_pose)) {
+    stopForBadOdometry(stamp_s);
+    return output_;
+  }
   output_.stamp_s = stamp_s;
   output_.perception_status = left.found && right.found   ? PerceptionStatus::kOk
                               : left.found || right.found ? PerceptionStatus::kOneWall

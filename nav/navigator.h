@@ -38,9 +38,15 @@ enum class NavStatus {
   kDriving,    ///< ND direction and Eqs. 9-10
   kNoValley,   ///< no navigable region: v = 0, turning towards the goal
   kLostWalls,  ///< no wall seen for too long: stopped (if stop_when_lost)
+  /// this frame had no valid depth in range (sun, a wall inside the minimum range): stopped
+  /// until the sensor sees again, since nothing is known ahead of a blind robot
+  kBlind,
+  /// the odometry pose was not finite: stopped, and the maps and held goal forgotten (they were
+  /// built in an odometry frame that can no longer be trusted)
+  kBadOdometry,
 };
 
-/// "driving", "no_valley", "lost_walls".
+/// "driving", "no_valley", "lost_walls", "blind", "bad_odometry".
 [[nodiscard]] std::string_view name(NavStatus status);
 
 /// One control cycle's command and its debug record (every intermediate result).
@@ -88,6 +94,9 @@ class Navigator {
   [[nodiscard]] const NavigatorParams& params() const { return params_; }
 
  private:
+  [[nodiscard]] static bool finitePose(const Pose2& pose);
+  void stopForBadOdometry(double stamp_s);
+
   NavigatorParams params_;
   Perception perception_;
   FollowWall follow_wall_;

@@ -174,6 +174,12 @@ Pioneer::Pioneer(World& world, const RobotSpec& spec, const nav::Pose2& start)
 
 Pioneer::~Pioneer() = default;
 
+void Pioneer::applyImpulse(const Eigen::Vector3d& linear_ns, const Eigen::Vector3d& angular_nms) {
+  parts_->chassis->activate(true);
+  parts_->chassis->applyCentralImpulse(btVector3(linear_ns.x(), linear_ns.y(), linear_ns.z()));
+  parts_->chassis->applyTorqueImpulse(btVector3(angular_nms.x(), angular_nms.y(), angular_nms.z()));
+}
+
 void Pioneer::command(const nav::VelocityCommand& target) { parts_->limiter.setTarget(target); }
 
 nav::VelocityCommand Pioneer::setpoint() const { return parts_->limiter.setpoint(); }

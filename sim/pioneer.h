@@ -38,6 +38,9 @@ class Pioneer {
 
   /// Sets the (v, w) the robot should reach; limits apply.
   void command(const nav::VelocityCommand& target);
+  /// Pushes the chassis with an impulse (world frame, through its centre of mass) and an angular
+  /// impulse, as a bump from a person or a falling box would.
+  void applyImpulse(const Eigen::Vector3d& linear_ns, const Eigen::Vector3d& angular_nms);
   /// Before each World::step: advances the velocity profile and sets the wheel motors.
   void beforePhysicsStep();
   /// After each World::step: reads the wheel angles into odometry and records contacts.

@@ -289,11 +289,16 @@ ScenarioSpec readScenario(const NodeRef& root) {
   s.start.y_m = start.number("y_m", {-half_width, half_width});
   s.start.yaw_rad = start.angleDegOr("yaw_deg", 0.0, {-180.0, 180.0});
   start.rejectUnknownKeys();
-  // The footprint must start clear of the walls and of every box.
+  // The footprint must start clear of the walls (every corner, at the start heading) and of
+  // every box.
   const double reach = std::max(s.robot.footprint.front_m, s.robot.footprint.rear_m);
-  if (std::abs(s.start.y_m) + 0.5 * s.robot.footprint.width_m >
-      half_width - s.world.skirting.thickness_m) {
-    map.required("start").fail("the robot's footprint overlaps a wall at this start");
+  const double c = std::cos(s.start.yaw_rad), sn = std::sin(s.start.yaw_rad);
+  for (const double along : {s.robot.footprint.front_m, -s.robot.footprint.rear_m}) {
+    for (const double across : {-0.5, 0.5}) {
+      const double y = s.start.y_m + sn * along + c * across * s.robot.footprint.width_m;
+      if (std::abs(y) > half_width - s.world.skirting.thickness_m)
+        map.required("start").fail("the robot's footprint overlaps a wall at this start");
+    }
   }
   for (const auto& box : s.world.boxes) {
     const double clearance = std::hypot(box.x_m - s.start.x_m, box.y_m - s.start.y_m) -

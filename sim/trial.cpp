@@ -152,8 +152,10 @@ double Trial::time() const { return world_->time(); }
 void Trial::senseAndDecide() {
   sensing_->kinect.capture(sensing_->caster, robot_->baseTransform(), frame_index_++, time(),
                            frame_);
-  const nav::NavigatorOutput& out =
-      navigator_->step(frame_, scenario_.robot.kinect, robot_->odometry().pose());
+  if (faults_.frame) faults_.frame(frame_, frame_index_ - 1);
+  nav::Pose2 odometry = robot_->odometry().pose();
+  if (faults_.odometry) faults_.odometry(odometry, time());
+  const nav::NavigatorOutput& out = navigator_->step(frame_, scenario_.robot.kinect, odometry);
   robot_->command(out.command);
   ++record_.frames;
   dropout_sum_ += sensing_->kinect.lastStats().dropoutFraction();

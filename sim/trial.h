@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -12,6 +13,14 @@
 #include "sim/world.h"
 
 namespace corridor::sim {
+
+/// Faults injected into a trial's loop, for robustness tests and studies of sensor failure.
+struct TrialFaults {
+  /// Edits each Kinect frame (its number given) before the navigator sees it.
+  std::function<void(nav::DepthFrame&, std::uint64_t)> frame;
+  /// Edits the odometry pose the navigator receives at simulated time t.
+  std::function<void(nav::Pose2&, double)> odometry;
+};
 
 /// One closed-loop traversal: the Bullet world, the Pioneer, the simulated Kinect and the
 /// navigation stack, stepped at the physics rate with a frame at the Kinect's rate, until the
@@ -25,6 +34,13 @@ class Trial {
   ~Trial();
   Trial(const Trial&) = delete;
   Trial& operator=(const Trial&) = delete;
+
+  /// Injects faults from the next frame on (replacing any given before).
+  void setFaults(TrialFaults faults) { faults_ = std::move(faults); }
+  /// Pushes the robot (see Pioneer::applyImpulse) before the next physics step.
+  void pushRobot(const Eigen::Vector3d& linear_ns, const Eigen::Vector3d& angular_nms) {
+    robot_->applyImpulse(linear_ns, angular_nms);
+  }
 
   /// Advances one physics step (sensing and deciding first when a frame is due); returns false
   /// once the trial has ended.
@@ -76,6 +92,7 @@ class Trial {
   double reference_error_sq_sum_ = 0.0;
   int reference_samples_ = 0;
   nav::Pose2 last_pose_;
+  TrialFaults faults_;
 };
 
 }  // namespace corridor::sim

@@ -17,6 +17,7 @@ corridor_test(nav_tests
     nav/camera_mount_test.cpp
     nav/follow_wall_test.cpp
     nav/ground_transform_test.cpp
+    nav/navigator_faults_test.cpp
     nav/navigator_test.cpp
     nav/nearness_diagram_test.cpp
     nav/occupancy_grid_test.cpp
@@ -38,6 +39,7 @@ corridor_test(sim_tests
     sim/pioneer_test.cpp
     sim/proportion_statistics_test.cpp
     sim/robot_spec_loader_test.cpp
+    sim/trial_faults_test.cpp
     sim/trial_test.cpp
     sim/study_merge_test.cpp
     sim/study_report_test.cpp
