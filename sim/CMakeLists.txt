@@ -37,3 +37,5 @@ target_link_libraries(corridor_sim
   PUBLIC corridor_nav corridor_sensors Eigen3::Eigen
   PRIVATE ${BULLET_LIBRARIES} yaml-cpp embree PNG::PNG ${CORRIDOR_PCL_io_LIBRARY} ${CORRIDOR_PCL_common_LIBRARY}
           nlohmann_json::nlohmann_json corridor_warnings)
+# Snapshots build on the simulator, never the other way round.
+add_subdirectory(render)

@@ -44,6 +44,11 @@ corridor_test(sim_tests
     sim/world_spec_loader_test.cpp
     sim/world_test.cpp
   LIBS corridor_sim)
+corridor_test(render_tests
+  SOURCES
+    sim/render/bitmap_font_test.cpp
+    sim/render/rgb_image_test.cpp
+  LIBS corridor_render)
 corridor_test(tools_tests SOURCES tools/validate_cli_test.cpp LIBS corridor_sim)
 add_dependencies(tools_tests corridor-sim)
 
