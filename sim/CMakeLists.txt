@@ -15,6 +15,7 @@ add_library(corridor_sim
   drive_limiter.cpp
   embree_ray_caster.cpp
   kinect_environment.cpp
+  navigator_record_json.cpp
   pioneer.cpp
   proportion_statistics.cpp
   robot_spec_loader.cpp

@@ -291,4 +291,11 @@ const TrialRecord& Trial::run() {
   return record_;
 }
 
+bool Trial::runUntil(double t_s) {
+  // Half a step of slack: time() accumulates dt, and a picture "at 5 s" means that step.
+  const double half_step = 0.5 * world_->physics().dt_s;
+  while (!finished_ && time() + half_step < t_s) step();
+  return !finished_;
+}
+
 }  // namespace corridor::sim

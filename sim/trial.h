@@ -31,6 +31,9 @@ class Trial {
   bool step();
   /// Steps until the end and returns the record.
   const TrialRecord& run();
+  /// Steps until simulated time reaches `t_s` or the trial ends, whichever is first (for
+  /// pictures of a given moment); returns false once the trial has ended.
+  bool runUntil(double t_s);
 
   [[nodiscard]] bool finished() const { return finished_; }
   /// The record so far (final once finished()).
@@ -42,6 +45,9 @@ class Trial {
   [[nodiscard]] const Pioneer& robot() const { return *robot_; }
   /// The navigator's output for the last frame.
   [[nodiscard]] const nav::NavigatorOutput& navigation() const { return navigator_->output(); }
+  /// The navigation stack, for its parameters and its perception's last result (grids, lines,
+  /// points) beside navigation().
+  [[nodiscard]] const nav::Navigator& navigator() const { return *navigator_; }
   /// The last depth frame the Kinect delivered.
   [[nodiscard]] const nav::DepthFrame& lastFrame() const { return frame_; }
   /// The lighting this trial drew.

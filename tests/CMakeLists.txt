@@ -1,4 +1,6 @@
 find_package(GTest REQUIRED)
+find_package(PNG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 include(GoogleTest)
 
 # One executable per module keeps link times short; tests mirror the source tree.
@@ -47,9 +49,14 @@ corridor_test(sim_tests
 corridor_test(render_tests
   SOURCES
     sim/render/bitmap_font_test.cpp
+    sim/render/chase_view_test.cpp
+    sim/render/frame_export_test.cpp
     sim/render/rgb_image_test.cpp
-  LIBS corridor_render)
-corridor_test(tools_tests SOURCES tools/validate_cli_test.cpp LIBS corridor_sim)
+    sim/render/top_view_test.cpp
+  LIBS corridor_render PNG::PNG nlohmann_json::nlohmann_json)
+corridor_test(tools_tests
+  SOURCES tools/snapshot_cli_test.cpp tools/validate_cli_test.cpp
+  LIBS corridor_render nlohmann_json::nlohmann_json)
 add_dependencies(tools_tests corridor-sim)
 
 add_test(NAME DependencyRule

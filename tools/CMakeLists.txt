@@ -6,11 +6,12 @@ add_executable(corridor-sim
   drive_command.cpp
   output_folder.cpp
   run_command.cpp
+  snapshot_command.cpp
   study_command.cpp
   validate_command.cpp
 )
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(corridor-sim PRIVATE corridor_sim CLI11::CLI11 nlohmann_json::nlohmann_json corridor_warnings)
+target_link_libraries(corridor-sim PRIVATE corridor_sim corridor_render CLI11::CLI11 nlohmann_json::nlohmann_json corridor_warnings)
 
 if(CORRIDOR_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -10,6 +10,7 @@
 #include "tools/capture_command.h"
 #include "tools/drive_command.h"
 #include "tools/run_command.h"
+#include "tools/snapshot_command.h"
 #include "tools/study_command.h"
 #include "tools/validate_command.h"
 
@@ -82,9 +83,12 @@ int main(int argc, char** argv) {
       ->required();
   run->add_option("--condition", run_options.condition,
                   "with a study file: replay that condition's trial whose seed is --seed");
+  // NonNegativeNumber: CLI11 would wrap "-3" round into a huge unsigned seed.
   auto* run_seed_option =
-      run->add_option("--seed", run_seed, "trial seed (default: the scenario's)");
-  run->add_option("--out", run_options.out_dir, "write trial.json and trajectory.csv here");
+      run->add_option("--seed", run_seed, "trial seed (default: the scenario's)")
+          ->check(CLI::NonNegativeNumber);
+  run->add_option("--out", run_options.out_dir,
+                  "write trial.json, trajectory.csv, top.png (and chase.png if it failed) here");
   run->add_flag("--json", run_options.json, "print the trial's trials.jsonl object");
 
   corridor::tools::StudyOptions study_options;
@@ -98,6 +102,33 @@ int main(int argc, char** argv) {
   study->add_option("--trials", study_options.trials, "trials per condition (default: the study's)")
       ->check(CLI::Range(1, 1000000));
   study->add_option("--out", study_options.out_dir, "output folder")->required();
+
+  corridor::tools::SnapshotOptions snapshot_options;
+  std::uint64_t snapshot_seed = 0;
+  double snapshot_at_s = 0.0;
+  auto* snapshot = app.add_subcommand(
+      "snapshot", "Run a trial to a moment and draw it: top view or chase view, as PNG");
+  snapshot->add_option("scenario", snapshot_options.scenario_file, "scenario YAML")->required();
+  auto* snapshot_seed_option =
+      snapshot->add_option("--seed", snapshot_seed, "trial seed (default: the scenario's)")
+          ->check(CLI::NonNegativeNumber);
+  snapshot->add_option("--view", snapshot_options.view, "top or chase")->capture_default_str();
+  auto* snapshot_at_option =
+      snapshot->add_option("--at", snapshot_at_s, "simulated time, s (default: the trial's end)");
+  snapshot->add_option("--out", snapshot_options.out_file, "PNG file to write")->required();
+
+  corridor::tools::FramesOptions frames_options;
+  std::uint64_t frames_seed = 0;
+  auto* frames = app.add_subcommand(
+      "frames",
+      "Run a trial to a moment; write that frame's depth.png, cloud.pcd, panel.png, nav.json");
+  frames->add_option("scenario", frames_options.scenario_file, "scenario YAML")->required();
+  auto* frames_seed_option =
+      frames->add_option("--seed", frames_seed, "trial seed (default: the scenario's)")
+          ->check(CLI::NonNegativeNumber);
+  frames->add_option("--at", frames_options.at_s, "simulated time, s: the last frame by then")
+      ->required();
+  frames->add_option("--out", frames_options.out_dir, "output folder")->required();
 
   std::vector<std::string> merge_dirs;
   std::string merge_out;
@@ -137,6 +168,15 @@ int main(int argc, char** argv) {
   if (run->parsed()) {
     if (*run_seed_option) run_options.seed = run_seed;
     return corridor::tools::runTrialCommand(run_options, std::cout, std::cerr);
+  }
+  if (snapshot->parsed()) {
+    if (*snapshot_seed_option) snapshot_options.seed = snapshot_seed;
+    if (*snapshot_at_option) snapshot_options.at_s = snapshot_at_s;
+    return corridor::tools::runSnapshotCommand(snapshot_options, std::cout, std::cerr);
+  }
+  if (frames->parsed()) {
+    if (*frames_seed_option) frames_options.seed = frames_seed;
+    return corridor::tools::runFramesCommand(frames_options, std::cout, std::cerr);
   }
   if (study->parsed()) return corridor::tools::runStudyCommand(study_options, std::cout, std::cerr);
   if (merge->parsed())

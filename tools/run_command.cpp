@@ -4,6 +4,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "sim/render/gl_canvas.h"
+#include "sim/render/trial_views.h"
 #include "sim/scenario_spec.h"
 #include "sim/spec_error.h"
 #include "sim/spec_file.h"
@@ -81,7 +83,20 @@ int runTrialCommand(const RunOptions& options, std::ostream& out, std::ostream& 
       csv << s.t_s << ',' << s.x_m << ',' << s.y_m << ',' << s.yaw_rad << '\n';
     }
     sim::writeFileAtomically((dir / "trajectory.csv").string(), csv.str());
-    if (!options.json) out << "wrote trial.json and trajectory.csv in " << options.out_dir << '\n';
+    // The trial stands at its end: for a failure, the chase view shows the moment it failed.
+    const bool failed = r.outcome != "success";
+    try {
+      sim::render::GlCanvas canvas;
+      sim::render::trialTopView(canvas, trial).writePng((dir / "top.png").string());
+      if (failed) sim::render::trialChaseView(canvas, trial).writePng((dir / "chase.png").string());
+    } catch (const std::runtime_error& e) {
+      errors << "corridor-sim: run: cannot draw the pictures: " << e.what() << '\n';
+      return 2;
+    }
+    if (!options.json) {
+      out << "wrote trial.json, trajectory.csv, top.png" << (failed ? ", chase.png" : "") << " in "
+          << options.out_dir << '\n';
+    }
   }
   // A failed traversal is a result, not an error: 1, apart from bad input's 2.
   return r.outcome == "success" ? 0 : 1;

@@ -17,8 +17,9 @@ struct RunOptions {
 };
 
 /// Runs the trial, prints its outcome and metrics, and with an output folder writes trial.json
-/// (the record, one JSON object) and trajectory.csv. Returns 0 when the robot traversed the
-/// corridor, 1 when the trial failed, 2 for a bad input (one line on `errors`).
+/// (the record, one JSON object), trajectory.csv, top.png (the top view) and, for a failed
+/// trial, chase.png (the chase view of the moment it failed). Returns 0 when the robot traversed
+/// the corridor, 1 when the trial failed, 2 for a bad input (one line on `errors`).
 int runTrialCommand(const RunOptions& options, std::ostream& out, std::ostream& errors);
 
 }  // namespace corridor::tools

@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "sim/render/gl_canvas.h"
+#include "sim/render/trial_views.h"
 #include "sim/spec_error.h"
 #include "sim/study.h"
 #include "sim/study_merge.h"
@@ -55,14 +57,15 @@ StudyMeta readMeta(const std::string& path) {
 }
 
 void writeResults(const std::filesystem::path& dir, const StudyMeta& meta,
-                  const std::vector<sim::TrialRecord>& records) {
+                  const std::vector<sim::TrialRecord>& records,
+                  const std::vector<std::string>& report_extra = {}) {
   std::string lines;
   for (const auto& r : records) lines += sim::toJsonLine(r) + "\n";
   sim::writeFileAtomically((dir / "trials.jsonl").string(), lines);
   const auto summaries = sim::summarise(records, meta.conditions, meta.paper);
   sim::writeFileAtomically((dir / "summary.csv").string(), sim::summaryCsv(summaries));
   sim::writeFileAtomically((dir / "report.md").string(),
-                           sim::reportMarkdown(meta.name, summaries, {}));
+                           sim::reportMarkdown(meta.name, summaries, report_extra));
   sim::writeFileAtomically((dir / "study.json").string(), metaJson(meta));
 }
 
@@ -114,11 +117,34 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
   timing["trials"] = per_trial;
 
   const std::filesystem::path dir(options.out_dir);
-  writeResults(dir, meta, records);
+  // One top view per condition, linked from the report.
+  std::vector<std::string> report_extra;
+  std::vector<std::string> pictures;
+  try {
+    sim::render::GlCanvas canvas;
+    report_extra.push_back("## Top views");
+    report_extra.push_back("");
+    for (const auto& condition : study.conditions) {
+      const std::string file = "top_" + sim::render::fileStem(condition.name) + ".png";
+      sim::render::conditionTopView(canvas, study, condition, records)
+          .writePng((dir / file).string());
+      report_extra.push_back("### " + condition.name);
+      report_extra.push_back("");
+      report_extra.push_back("![" + condition.name + "](" + file + ")");
+      report_extra.push_back("");
+      pictures.push_back(file);
+    }
+  } catch (const std::runtime_error& e) {
+    errors << "corridor-sim: study: cannot draw the top views: " << e.what() << '\n';
+    report_extra.clear();
+    pictures.clear();
+  }
+  writeResults(dir, meta, records, report_extra);
   sim::writeFileAtomically((dir / "timing.json").string(), timing.dump(2) + "\n");
-  out << "wrote trials.jsonl, summary.csv, report.md, study.json and timing.json in "
-      << options.out_dir << '\n';
-  return 0;
+  out << "wrote trials.jsonl, summary.csv, report.md, study.json, timing.json";
+  for (const auto& file : pictures) out << ", " << file;
+  out << " in " << options.out_dir << '\n';
+  return pictures.size() == study.conditions.size() ? 0 : 2;
 }
 
 int runMergeCommand(const std::vector<std::string>& shard_dirs, const std::string& out_dir,

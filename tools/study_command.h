@@ -15,9 +15,11 @@ struct StudyOptions {
   std::string out_dir;
 };
 
-/// Runs the study and writes trials.jsonl, summary.csv, report.md, study.json (what merge needs)
-/// and timing.json (wall-clock times, kept apart so that equal seeds give equal bytes elsewhere).
-/// Returns 0, or 2 for a bad input (one line on `errors`).
+/// Runs the study and writes trials.jsonl, summary.csv, report.md, study.json (what merge needs),
+/// timing.json (wall-clock times, kept apart so that equal seeds give equal bytes elsewhere) and
+/// top_<condition>.png, one top view per condition linked from report.md. Returns 0, or 2 for a
+/// bad input or when the top views cannot be drawn (one line on `errors`; the results are still
+/// written, the report without pictures).
 int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream& errors);
 
 /// `corridor-sim merge DIR... --out DIR`: joins shard folders into one, as if run unsharded.

@@ -1,10 +1,23 @@
-# Snapshots: raster images, labels and (later in this folder) OSMesa views. OSMesa and GL stay
-# PRIVATE so that no GL type reaches a public header.
+# Snapshots: raster images and labels, and OSMesa views of trials (top, chase, frame panels).
+# OSMesa and GL stay PRIVATE, so that no GL type reaches a public header. Only libOSMesa is
+# linked, never libGL: the GL entry points come from OSMesa itself, without X or EGL.
 find_package(PNG REQUIRED)
+find_path(CORRIDOR_OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+find_library(CORRIDOR_OSMESA_LIBRARY OSMesa REQUIRED)
 
 add_library(corridor_render
   bitmap_font.cpp
+  chase_view.cpp
+  frame_panel.cpp
+  gl_canvas.cpp
+  palette.cpp
   rgb_image.cpp
+  scene.cpp
+  top_view.cpp
+  trial_views.cpp
 )
 target_include_directories(corridor_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(corridor_render PUBLIC corridor_sim PRIVATE PNG::PNG corridor_warnings)
+target_include_directories(corridor_render SYSTEM PRIVATE ${CORRIDOR_OSMESA_INCLUDE_DIR})
+target_link_libraries(corridor_render
+  PUBLIC corridor_sim
+  PRIVATE PNG::PNG ${CORRIDOR_OSMESA_LIBRARY} corridor_warnings)

@@ -12,29 +12,14 @@
 #include <sstream>
 #include <string>
 
+#include "tests/tools/cli_runner.h"
+
 namespace {
 
 const std::string kSource = CORRIDOR_SOURCE_DIR;
-const std::string kExe = CORRIDOR_SIM_EXE;
+using Result = corridor::tools::testing::CliResult;
 
-struct Result {
-  int status = -1;
-  std::string output;  // stdout and stderr together
-};
-
-Result run(const std::string& arguments) {
-  Result result;
-  const std::string command = kExe + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    result.output.append(buffer.data(), n);
-  const int raw = pclose(pipe);
-  result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return result;
-}
+Result run(const std::string& arguments) { return corridor::tools::testing::runCli(arguments); }
 
 class ValidateCli : public ::testing::Test {
  protected:

@@ -1,0 +1,108 @@
+#include "sim/render/trial_views.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "sim/render/palette.h"
+#include "sim/render/scene.h"
+
+namespace corridor::sim::render {
+
+namespace {
+
+std::string fixed(double value, int decimals) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  return buffer;
+}
+
+std::string outcomeSoFar(const Trial& trial) {
+  const TrialRecord& r = trial.record();
+  if (!trial.finished()) return "running";
+  return r.outcome + (r.collision_body.empty() ? "" : " with " + r.collision_body);
+}
+
+std::string trialLabel(const Trial& trial) {
+  return trial.record().world + ", seed " + std::to_string(trial.record().seed) + ", t " +
+         fixed(trial.time(), 2) + " s";
+}
+
+}  // namespace
+
+RgbImage trialTopView(GlCanvas& canvas, const Trial& trial, TopViewOptions options) {
+  const Scene scene = sceneOfTrial(trial);
+  TrajectoryOverlay overlay = overlayOf(trial.record());
+  // The 10 Hz record stops up to 0.1 s short of now: end the line where the robot stands.
+  const nav::Pose2 now = trial.robot().groundTruthPose();
+  overlay.samples.push_back({trial.time(), now.x_m, now.y_m, now.yaw_rad});
+  if (!trial.finished()) {
+    overlay.colour = palette::kSuccess;
+    overlay.mark_end = false;
+  }
+  if (options.title.empty()) options.title = trialLabel(trial) + ": " + outcomeSoFar(trial);
+  return renderTopView(canvas, scene, {overlay}, options);
+}
+
+RgbImage trialChaseView(GlCanvas& canvas, const Trial& trial, ChaseViewOptions options) {
+  if (options.title.empty()) options.title = trialLabel(trial) + ": " + outcomeSoFar(trial);
+  return renderChaseView(canvas, sceneOfTrial(trial), trial.record().trajectory, options);
+}
+
+RgbImage trialFramePanel(GlCanvas& canvas, const Trial& trial, FramePanelOptions options) {
+  if (options.title.empty()) {
+    options.title = trialLabel(trial) + ", frame at " + fixed(trial.lastFrame().stamp_s, 2) + " s";
+  }
+  const nav::Navigator& navigator = trial.navigator();
+  return renderFramePanel(
+      canvas,
+      {trial.lastFrame(), navigator.perception().result(), trial.navigation(), navigator.params()},
+      options);
+}
+
+RgbImage conditionTopView(GlCanvas& canvas, const StudySpec& study, const StudyCondition& condition,
+                          const std::vector<TrialRecord>& records, TopViewOptions options) {
+  // Constructing a trial draws its randomised start, boxes and sun without running it.
+  const Trial first(trialScenario(study, condition, 0), trialSeed(study.seed, condition.name, 0),
+                    condition.name, 0);
+  Scene scene = sceneOfTrial(first);
+  scene.robot.reset();
+  std::vector<TrajectoryOverlay> overlays;
+  std::map<std::string, int> outcomes;
+  int trials = 0;
+  for (const TrialRecord& r : records) {
+    if (r.condition != condition.name) continue;
+    overlays.push_back(overlayOf(r));
+    ++outcomes[r.outcome];
+    ++trials;
+  }
+  // Failures last, so that their lines lie over the successes'.
+  std::stable_partition(overlays.begin(), overlays.end(),
+                        [](const TrajectoryOverlay& o) { return !o.mark_end; });
+  if (!options.footprint) options.footprint = first.robot().spec().footprint;
+  if (options.title.empty()) {
+    options.title = study.name + ": " + condition.name + ", " + std::to_string(trials) + " trials";
+    if (study.worlds.size() > 1) {
+      options.title += " in " + std::to_string(study.worlds.size()) +
+                       " worlds (drawn: " + scene.world.name + ")";
+    }
+  }
+  if (options.legend.empty()) {
+    for (const auto& [outcome, count] : outcomes) {
+      options.legend.emplace_back(outcome + " " + std::to_string(count), outcomeColour(outcome));
+    }
+  }
+  return renderTopView(canvas, scene, overlays, options);
+}
+
+std::string fileStem(const std::string& name) {
+  std::string stem;
+  for (const char c : name) {
+    const bool keep = std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '-' || c == '_';
+    stem += keep ? c : '_';
+  }
+  return stem.empty() ? "condition" : stem;
+}
+
+}  // namespace corridor::sim::render

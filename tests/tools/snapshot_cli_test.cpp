@@ -1,0 +1,173 @@
+// `corridor-sim snapshot`, `frames`, and the pictures of `run --out` and `study`, run as a user
+// would; the frames output is checked against the same trial replayed in-process.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "sim/depth_export.h"
+#include "sim/render/rgb_image.h"
+#include "sim/scenario_spec.h"
+#include "sim/trial.h"
+#include "tests/tools/cli_runner.h"
+
+namespace {
+
+using corridor::tools::testing::CliResult;
+using corridor::tools::testing::runCli;
+namespace fs = std::filesystem;
+
+const std::string kSource = CORRIDOR_SOURCE_DIR;
+const std::string kScenario = kSource + "/scenarios/paper_trial.yaml";
+
+int lines(const std::string& text) {
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+class SnapshotCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("corridor_snapshot_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  [[nodiscard]] std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  // The paper's scenario, but a trial that times out after `seconds`: a quick failure.
+  [[nodiscard]] std::string shortScenario(double seconds) const {
+    std::ifstream in(kScenario);
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string yaml = text.str();
+    const auto replace = [&yaml](const std::string& from, const std::string& to) {
+      yaml.replace(yaml.find(from), from.size(), to);
+    };
+    replace("../worlds/", kSource + "/worlds/");
+    replace("../worlds/", kSource + "/worlds/");
+    replace("lighting/daylight.yaml", kSource + "/scenarios/lighting/daylight.yaml");
+    replace("time_limit_s: 60", "time_limit_s: " + std::to_string(seconds));
+    const std::string file = path("short.yaml");
+    std::ofstream(file) << yaml;
+    return file;
+  }
+  fs::path dir_;
+};
+
+TEST_F(SnapshotCli, TopAndChaseViewsHaveTheirSizes) {
+  const CliResult top = runCli("snapshot " + kScenario + " --at 0.3 --out " + path("top.png"));
+  ASSERT_EQ(top.status, 0) << top.output;
+  const auto top_image = corridor::sim::render::readRgbPng(path("top.png"));
+  EXPECT_EQ(top_image.width(), 1280);
+  EXPECT_EQ(top_image.height(), 720);
+  const CliResult chase = runCli("snapshot " + kScenario +
+                                 " --view chase --at 0.3 --seed 5 --out " + path("sub/chase.png"));
+  ASSERT_EQ(chase.status, 0) << chase.output;
+  const auto chase_image = corridor::sim::render::readRgbPng(path("sub/chase.png"));
+  EXPECT_EQ(chase_image.width(), 960);
+  EXPECT_EQ(chase_image.height(), 540);
+}
+
+TEST_F(SnapshotCli, BadFlagsGetOneLineNamingTheFlagExitTwoAndWriteNothing) {
+  struct Case {
+    std::string arguments;
+    std::string flag;
+  };
+  const std::string out = " --out " + path("x/never.png");
+  const Case cases[] = {
+      {"snapshot " + kScenario + " --view side" + out, "--view"},
+      {"snapshot " + kScenario + " --at -1" + out, "--at"},
+      {"snapshot " + kScenario + " --at nan" + out, "--at"},
+      {"snapshot " + kScenario + " --at soon" + out, "--at"},
+      {"snapshot " + kScenario + " --seed -3" + out, "--seed"},
+      {"snapshot " + kScenario + " --out " + path("x/never.jpg"), "--out"},
+      {"snapshot " + kScenario, "--out"},
+      {"frames " + kScenario + " --out " + path("x"), "--at"},
+      {"frames " + kScenario + " --at inf --out " + path("x"), "--at"},
+  };
+  for (const Case& c : cases) {
+    const CliResult r = runCli(c.arguments);
+    EXPECT_EQ(r.status, 2) << c.arguments << "\n" << r.output;
+    EXPECT_EQ(lines(r.output), 1) << c.arguments << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.flag), std::string::npos) << c.arguments << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(path("x"))) << c.arguments;
+  }
+}
+
+TEST_F(SnapshotCli, ANonScenarioFileIsRefused) {
+  const CliResult r =
+      runCli("snapshot " + kSource + "/worlds/paper_corridor.yaml --out " + path("x/never.png"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(lines(r.output), 1) << r.output;
+  EXPECT_NE(r.output.find("expected a scenario file, got a world file"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(path("x")));
+}
+
+TEST_F(SnapshotCli, FramesWritesTheFrameOfThatMoment) {
+  const CliResult r = runCli("frames " + kScenario + " --at 0.4 --out " + path("frames"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* file : {"depth.png", "cloud.pcd", "panel.png", "nav.json"}) {
+    EXPECT_TRUE(fs::exists(dir_ / "frames" / file)) << file;
+  }
+  // The same trial, replayed here: trials are deterministic, so the files must match it.
+  const auto scenario = corridor::sim::loadScenarioSpec(kScenario);
+  corridor::sim::Trial trial(scenario, scenario.seed);
+  trial.runUntil(0.4);
+  const auto& frame = trial.lastFrame();
+  const auto depth = corridor::sim::readDepthPng(path("frames/depth.png"), frame.intrinsics);
+  ASSERT_EQ(depth.depth_m.size(), frame.depth_m.size());
+  for (std::size_t i = 0; i < depth.depth_m.size(); ++i) {
+    if (std::isfinite(frame.depth_m[i])) {
+      ASSERT_NEAR(depth.depth_m[i], frame.depth_m[i], 0.0005) << i;
+    } else {
+      ASSERT_TRUE(std::isnan(depth.depth_m[i])) << i;
+    }
+  }
+  std::ifstream in(path("frames/nav.json"));
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_DOUBLE_EQ(j.at("stamp_s").get<double>(), frame.stamp_s);
+  EXPECT_DOUBLE_EQ(j.at("command").at("v_mps").get<double>(),
+                   trial.navigation().command.linear_mps);
+  EXPECT_EQ(j.at("nd").at("situation").get<std::string>(),
+            std::string(trial.navigation().situationName()));
+  const auto panel = corridor::sim::render::readRgbPng(path("frames/panel.png"));
+  EXPECT_EQ(panel.width(), 1280);
+  EXPECT_EQ(panel.height(), 540);
+}
+
+TEST_F(SnapshotCli, RunOutDrawsTheTopViewAndForAFailureTheChaseView) {
+  const CliResult r = runCli("run " + shortScenario(0.5) + " --out " + path("run"));
+  ASSERT_EQ(r.status, 1) << r.output;  // a timeout: a failed trial
+  EXPECT_TRUE(fs::exists(dir_ / "run" / "trial.json"));
+  EXPECT_EQ(corridor::sim::render::readRgbPng(path("run/top.png")).width(), 1280);
+  EXPECT_EQ(corridor::sim::render::readRgbPng(path("run/chase.png")).width(), 960);
+  EXPECT_NE(r.output.find("chase.png"), std::string::npos) << r.output;
+}
+
+TEST_F(SnapshotCli, StudyLinksOneTopViewPerConditionFromTheReport) {
+  const std::string study = path("study.yaml");
+  std::ofstream(study) << "name: tiny\nscenario: " << shortScenario(0.3)
+                       << "\ntrials: 2\nseed: 3\nconditions:\n"
+                          "  - {name: day-light, lighting: "
+                       << kSource << "/scenarios/lighting/daylight.yaml}\n"
+                       << "  - {name: night, lighting: " << kSource
+                       << "/scenarios/lighting/night.yaml}\n";
+  const CliResult r = runCli("study " + study + " --threads 1 --out " + path("study"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(path("study/report.md"));
+  std::stringstream report;
+  report << in.rdbuf();
+  for (const char* file : {"top_day-light.png", "top_night.png"}) {
+    EXPECT_NE(report.str().find(std::string("](") + file + ")"), std::string::npos) << file;
+    EXPECT_EQ(corridor::sim::render::readRgbPng(path(std::string("study/") + file)).height(), 720);
+  }
+}
+
+}  // namespace

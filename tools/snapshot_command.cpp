@@ -1,0 +1,141 @@
+#include "tools/snapshot_command.h"
+
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <stdexcept>
+
+#include "sim/depth_export.h"
+#include "sim/navigator_record_json.h"
+#include "sim/render/gl_canvas.h"
+#include "sim/render/trial_views.h"
+#include "sim/scenario_spec.h"
+#include "sim/spec_error.h"
+#include "sim/spec_file.h"
+#include "sim/trial.h"
+#include "sim/trial_record_json.h"
+#include "tools/output_folder.h"
+
+namespace corridor::tools {
+
+namespace {
+
+// Loads a scenario (not a study or any other kind); on failure writes one line and returns false.
+bool loadScenario(const std::string& command, const std::string& path, sim::ScenarioSpec& scenario,
+                  std::ostream& errors) {
+  try {
+    const sim::SpecKind kind = sim::validateSpecFile(path);
+    if (kind != sim::SpecKind::kScenario) {
+      errors << "corridor-sim: " << command << ": " << path << ": expected a scenario file, got a "
+             << sim::specKindName(kind) << " file\n";
+      return false;
+    }
+    scenario = sim::loadScenarioSpec(path);
+  } catch (const sim::SpecError& e) {
+    errors << e.what() << '\n';
+    return false;
+  }
+  return true;
+}
+
+bool checkTime(const std::string& command, double at_s, std::ostream& errors) {
+  if (!std::isfinite(at_s) || at_s < 0.0) {
+    errors << "corridor-sim: " << command << ": --at: must be a finite time >= 0 s, got " << at_s
+           << '\n';
+    return false;
+  }
+  return true;
+}
+
+void reportEarlyEnd(const sim::Trial& trial, double at_s, std::ostream& out) {
+  if (trial.finished() && trial.time() + 1e-9 < at_s) {
+    out << "the trial ended (" << trial.record().outcome << ") at " << std::fixed
+        << std::setprecision(2) << trial.time() << " s, before --at " << at_s
+        << " s: pictured its end\n";
+  }
+}
+
+}  // namespace
+
+bool preparePngPath(const std::string& path, std::ostream& errors) {
+  const std::filesystem::path p(path);
+  std::string extension = p.extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (extension != ".png" || p.filename() == ".png") {
+    errors << "corridor-sim: --out: expected a file name ending in .png, got '" << path << "'\n";
+    return false;
+  }
+  if (std::filesystem::is_directory(p)) {
+    errors << "corridor-sim: --out: '" << path << "' is a folder\n";
+    return false;
+  }
+  const std::filesystem::path parent = p.parent_path();
+  return parent.empty() || makeOutputFolder(parent.string(), errors);
+}
+
+int runSnapshotCommand(const SnapshotOptions& options, std::ostream& out, std::ostream& errors) {
+  if (options.view != "top" && options.view != "chase") {
+    errors << "corridor-sim: snapshot: --view: expected top or chase, got '" << options.view
+           << "'\n";
+    return 2;
+  }
+  if (options.at_s && !checkTime("snapshot", *options.at_s, errors)) return 2;
+  sim::ScenarioSpec scenario;
+  if (!loadScenario("snapshot", options.scenario_file, scenario, errors)) return 2;
+  if (!preparePngPath(options.out_file, errors)) return 2;
+
+  sim::Trial trial(scenario, options.seed.value_or(scenario.seed));
+  if (options.at_s) {
+    trial.runUntil(*options.at_s);
+    reportEarlyEnd(trial, *options.at_s, out);
+  } else {
+    trial.run();
+  }
+  try {
+    sim::render::GlCanvas canvas;
+    const sim::render::RgbImage image = options.view == "top"
+                                            ? sim::render::trialTopView(canvas, trial)
+                                            : sim::render::trialChaseView(canvas, trial);
+    image.writePng(options.out_file);
+  } catch (const std::runtime_error& e) {
+    errors << "corridor-sim: snapshot: " << e.what() << '\n';
+    return 2;
+  }
+  out << "wrote the " << options.view << " view at " << std::fixed << std::setprecision(2)
+      << trial.time() << " s to " << options.out_file << '\n';
+  return 0;
+}
+
+int runFramesCommand(const FramesOptions& options, std::ostream& out, std::ostream& errors) {
+  if (!checkTime("frames", options.at_s, errors)) return 2;
+  sim::ScenarioSpec scenario;
+  if (!loadScenario("frames", options.scenario_file, scenario, errors)) return 2;
+  if (!makeOutputFolder(options.out_dir, errors)) return 2;
+
+  sim::Trial trial(scenario, options.seed.value_or(scenario.seed));
+  trial.runUntil(options.at_s);
+  // The first frame is taken by the first step: "--at 0" means that one.
+  if (trial.lastFrame().depth_m.empty()) trial.step();
+  reportEarlyEnd(trial, options.at_s, out);
+  const std::filesystem::path dir(options.out_dir);
+  try {
+    // The picture first: if OSMesa fails, nothing of this frame is written.
+    sim::render::GlCanvas canvas;
+    const sim::render::RgbImage panel = sim::render::trialFramePanel(canvas, trial);
+    sim::writeDepthPng(trial.lastFrame(), (dir / "depth.png").string());
+    sim::writeCloudPcd(trial.lastFrame(), (dir / "cloud.pcd").string());
+    panel.writePng((dir / "panel.png").string());
+    sim::writeFileAtomically(
+        (dir / "nav.json").string(),
+        sim::navigatorRecordJson(trial.navigation(), trial.navigator().perception().result()));
+  } catch (const std::runtime_error& e) {
+    errors << "corridor-sim: frames: " << e.what() << '\n';
+    return 2;
+  }
+  out << "frame at " << std::fixed << std::setprecision(3) << trial.lastFrame().stamp_s
+      << " s: wrote depth.png, cloud.pcd, panel.png and nav.json in " << options.out_dir << '\n';
+  return 0;
+}
+
+}  // namespace corridor::tools
