@@ -21,9 +21,10 @@ if(CORRIDOR_BUILD_BENCHMARKS)
     bench/navigator_bench.cpp
     bench/perception_bench.cpp
     bench/physics_bench.cpp
+    bench/snapshot_bench.cpp
     bench/trial_bench.cpp
   )
-  target_link_libraries(corridor-bench PRIVATE corridor_sim corridor_nav benchmark::benchmark
+  target_link_libraries(corridor-bench PRIVATE corridor_sim corridor_render corridor_nav benchmark::benchmark
                                                corridor_warnings)
 endif()
 if(TARGET corridor-bench)

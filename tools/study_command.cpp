@@ -24,11 +24,13 @@ namespace corridor::tools {
 
 namespace {
 
-// What merge needs to rebuild the report: the study's name, its conditions in order, the paper.
+// What merge needs to rebuild the report: the study's name, its conditions in order, the paper,
+// and the study file (absolute), to draw the top views again over all the merged trials.
 struct StudyMeta {
   std::string name;
   std::vector<std::string> conditions;
   std::map<std::string, sim::PaperCount> paper;
+  std::string study_file;
 };
 
 std::string metaJson(const StudyMeta& meta) {
@@ -39,6 +41,7 @@ std::string metaJson(const StudyMeta& meta) {
   for (const auto& [name, count] : meta.paper)
     paper[name] = {{"successes", count.successes}, {"trials", count.trials}};
   j["paper"] = paper;
+  if (!meta.study_file.empty()) j["study_file"] = meta.study_file;
   return j.dump(2) + "\n";
 }
 
@@ -53,6 +56,8 @@ StudyMeta readMeta(const std::string& path) {
   for (const auto& [name, count] : j.at("paper").items()) {
     meta.paper[name] = {count.at("successes").get<int>(), count.at("trials").get<int>()};
   }
+  // Absent in folders written before the top views existed.
+  if (j.contains("study_file")) meta.study_file = j.at("study_file").get<std::string>();
   return meta;
 }
 
@@ -67,6 +72,24 @@ void writeResults(const std::filesystem::path& dir, const StudyMeta& meta,
   sim::writeFileAtomically((dir / "report.md").string(),
                            sim::reportMarkdown(meta.name, summaries, report_extra));
   sim::writeFileAtomically((dir / "study.json").string(), metaJson(meta));
+}
+
+// Draws one top view per condition into `dir` and returns the report's lines linking them; adds
+// the file names to `pictures`. Throws std::runtime_error if OSMesa or a file write fails.
+std::vector<std::string> drawTopViews(const std::filesystem::path& dir, const sim::StudySpec& study,
+                                      const std::vector<sim::TrialRecord>& records,
+                                      std::vector<std::string>& pictures) {
+  std::vector<std::string> lines = {"## Top views", ""};
+  sim::render::GlCanvas canvas;
+  for (const auto& condition : study.conditions) {
+    const std::string file = "top_" + sim::render::fileStem(condition.name) + ".png";
+    sim::render::conditionTopView(canvas, study, condition, records)
+        .writePng((dir / file).string());
+    lines.insert(lines.end(),
+                 {"### " + condition.name, "", "![" + condition.name + "](" + file + ")", ""});
+    pictures.push_back(file);
+  }
+  return lines;
 }
 
 }  // namespace
@@ -94,6 +117,7 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
 
   StudyMeta meta;
   meta.name = study.name;
+  meta.study_file = std::filesystem::absolute(options.study_file).lexically_normal().string();
   for (const auto& c : study.conditions) {
     meta.conditions.push_back(c.name);
     if (c.paper.successes >= 0) meta.paper[c.name] = c.paper;
@@ -121,19 +145,7 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
   std::vector<std::string> report_extra;
   std::vector<std::string> pictures;
   try {
-    sim::render::GlCanvas canvas;
-    report_extra.push_back("## Top views");
-    report_extra.push_back("");
-    for (const auto& condition : study.conditions) {
-      const std::string file = "top_" + sim::render::fileStem(condition.name) + ".png";
-      sim::render::conditionTopView(canvas, study, condition, records)
-          .writePng((dir / file).string());
-      report_extra.push_back("### " + condition.name);
-      report_extra.push_back("");
-      report_extra.push_back("![" + condition.name + "](" + file + ")");
-      report_extra.push_back("");
-      pictures.push_back(file);
-    }
+    report_extra = drawTopViews(dir, study, records, pictures);
   } catch (const std::runtime_error& e) {
     errors << "corridor-sim: study: cannot draw the top views: " << e.what() << '\n';
     report_extra.clear();
@@ -165,9 +177,23 @@ int runMergeCommand(const std::vector<std::string>& shard_dirs, const std::strin
     }
     const auto merged = sim::mergeTrials(shards, meta.conditions);
     if (!makeOutputFolder(out_dir, errors)) return 2;
-    writeResults(std::filesystem::path(out_dir), meta, merged);
+    // The shards' top views each hold their own trials: draw them again over all of them, when
+    // the study file is still where it was run from.
+    std::vector<std::string> report_extra;
+    std::vector<std::string> pictures;
+    if (!meta.study_file.empty()) {
+      try {
+        report_extra = drawTopViews(std::filesystem::path(out_dir),
+                                    sim::loadStudySpec(meta.study_file), merged, pictures);
+      } catch (const std::exception& e) {
+        errors << "corridor-sim: merge: no top views: " << e.what() << '\n';
+        report_extra.clear();
+        pictures.clear();
+      }
+    }
+    writeResults(std::filesystem::path(out_dir), meta, merged, report_extra);
     out << "merged " << merged.size() << " trials from " << shard_dirs.size() << " folders into "
-        << out_dir << '\n';
+        << out_dir << (pictures.empty() ? "" : " with top views") << '\n';
     return 0;
   } catch (const std::exception& e) {
     errors << "corridor-sim: merge: " << e.what() << '\n';

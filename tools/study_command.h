@@ -22,7 +22,9 @@ struct StudyOptions {
 /// written, the report without pictures).
 int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream& errors);
 
-/// `corridor-sim merge DIR... --out DIR`: joins shard folders into one, as if run unsharded.
+/// `corridor-sim merge DIR... --out DIR`: joins shard folders into one, as if run unsharded,
+/// drawing the top views again over all trials when the study file recorded in study.json can
+/// still be read (otherwise one line says so and the report has no pictures).
 int runMergeCommand(const std::vector<std::string>& shard_dirs, const std::string& out_dir,
                     std::ostream& out, std::ostream& errors);
 

@@ -20,6 +20,7 @@ cmake --preset "$preset"
 cmake --build --preset "$preset"
 if [ "$preset" = asan ]; then
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+  export LSAN_OPTIONS="suppressions=$PWD/tools/lsan.supp"
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 fi
 ctest --preset "$preset" -j2

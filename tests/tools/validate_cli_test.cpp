@@ -173,6 +173,12 @@ TEST_F(ValidateCli, StudyShardsMergeIntoTheUnshardedBytes) {
   EXPECT_EQ(std::count(lines.begin(), lines.end(), '\n'), 4);
   EXPECT_EQ(lines, readAll(merged / "trials.jsonl"));
   EXPECT_EQ(readAll(all / "report.md"), readAll(merged / "report.md"));
+  // Merge draws the top views again over all trials: the same pictures as unsharded.
+  for (const char* name : {"top_night.png", "top_day.png"}) {
+    EXPECT_FALSE(readAll(all / name).empty()) << name;
+    EXPECT_EQ(readAll(all / name), readAll(merged / name)) << name;
+    EXPECT_NE(readAll(s0 / name), readAll(merged / name)) << name;  // a shard's holds only its own
+  }
   EXPECT_NE(readAll(all / "report.md").find("28/30"), std::string::npos);
   for (const char* name : {"summary.csv", "study.json", "timing.json"}) {
     EXPECT_TRUE(std::filesystem::exists(all / name)) << name;

@@ -1,6 +1,7 @@
 // The frame panel and the files `corridor-sim frames` writes, from one short real trial.
 #include <gtest/gtest.h>
 #include <png.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -103,12 +104,15 @@ TEST_F(FrameExport, PanelRejectsAFrameWhoseSizeDoesNotMatch) {
 
 TEST_F(FrameExport, DepthPngReadsBackAsTheFramesMillimetres) {
   const nav::DepthFrame& frame = trial_->lastFrame();
-  const std::string path =
-      (std::filesystem::path(::testing::TempDir()) / "frame_depth.png").string();
+  // Unique per process: other checkouts on the machine may run these tests at the same time.
+  const std::string path = (std::filesystem::path(::testing::TempDir()) /
+                            ("corridor_frame_depth_" + std::to_string(::getpid()) + ".png"))
+                               .string();
   writeDepthPng(frame, path);
   int width = 0;
   int height = 0;
   const std::vector<int> mm = readGrey16(path, width, height);
+  std::filesystem::remove(path);
   ASSERT_EQ(width, frame.intrinsics.width);
   ASSERT_EQ(height, frame.intrinsics.height);
   ASSERT_EQ(mm.size(), frame.depth_m.size());

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -14,8 +16,11 @@ constexpr Rgb kBlack{0, 0, 0};
 constexpr Rgb kRed{255, 0, 0};
 constexpr Rgb kBlue{0, 0, 255};
 
+// Unique per process: other checkouts on the machine may run these tests at the same time.
 std::string tempPath(const std::string& name) {
-  return (std::filesystem::path(::testing::TempDir()) / name).string();
+  return (std::filesystem::path(::testing::TempDir()) /
+          ("corridor_rgb_" + std::to_string(::getpid()) + "_" + name))
+      .string();
 }
 
 TEST(RgbImage, StartsFilledAndRejectsBadSizes) {
@@ -98,6 +103,7 @@ TEST(RgbImage, PngRoundTripsAndLeavesNoPartialFile) {
   image.writePng(path);
   EXPECT_FALSE(std::filesystem::exists(path + ".partial"));
   const RgbImage back = readRgbPng(path);
+  std::filesystem::remove(path);
   ASSERT_EQ(back.width(), 7);
   ASSERT_EQ(back.height(), 5);
   EXPECT_EQ(back.data(), image.data());
@@ -118,6 +124,7 @@ TEST(RgbImage, ReadingANonPngThrows) {
   const std::string path = tempPath("not_a.png");
   std::ofstream(path) << "hello";
   EXPECT_THROW((void)readRgbPng(path), std::runtime_error);
+  std::filesystem::remove(path);
   EXPECT_THROW((void)readRgbPng(tempPath("missing.png")), std::runtime_error);
 }
 
