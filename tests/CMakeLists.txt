@@ -50,6 +50,7 @@ corridor_test(render_tests
   SOURCES
     sim/render/bitmap_font_test.cpp
     sim/render/chase_view_test.cpp
+    sim/render/condition_view_test.cpp
     sim/render/frame_export_test.cpp
     sim/render/rgb_image_test.cpp
     sim/render/top_view_test.cpp

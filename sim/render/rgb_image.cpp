@@ -30,6 +30,13 @@ void clipLinear(double a, double b, double min_v, double max_v, double& lo, doub
   hi = std::min(hi, x_b);
 }
 
+// The first pixel index at or after `lo` and the last at or before `hi` within [0, size), clamped
+// before converting, so that shapes far off the picture clip instead of overflowing an int.
+int firstIndex(double lo) { return static_cast<int>(std::ceil(std::clamp(lo, 0.0, 1e9))); }
+int lastIndex(double hi, int size) {
+  return static_cast<int>(std::floor(std::clamp(hi, -1.0, static_cast<double>(size - 1))));
+}
+
 // Grows [lo, hi] to include the chord of the circle (c, r) on the row y, if any.
 void addCircleChord(double cx, double cy, double r, double y, double& lo, double& hi) {
   const double dy = y - cy;
@@ -123,8 +130,8 @@ void RgbImage::drawLine(double x0, double y0, double x1, double y1, Rgb colour, 
   const double length = std::sqrt(length2);
   // Row by row: the capsule is convex, so each row meets it in one interval, the union of the
   // chords of its two end discs and of its straight part.
-  const int row_first = std::max(0, static_cast<int>(std::ceil(std::min(y0, y1) - r)));
-  const int row_last = std::min(height_ - 1, static_cast<int>(std::floor(std::max(y0, y1) + r)));
+  const int row_first = firstIndex(std::min(y0, y1) - r);
+  const int row_last = lastIndex(std::max(y0, y1) + r, height_);
   for (int v = row_first; v <= row_last; ++v) {
     const double y = v;
     double lo = std::numeric_limits<double>::infinity();
@@ -143,9 +150,8 @@ void RgbImage::drawLine(double x0, double y0, double x1, double y1, Rgb colour, 
       }
     }
     if (lo > hi) continue;
-    const int u_first = std::max(0, static_cast<int>(std::ceil(lo)));
-    const int u_last = std::min(width_ - 1, static_cast<int>(std::floor(hi)));
-    for (int u = u_first; u <= u_last; ++u) setPixel(u, v, colour);
+    const int u_last = lastIndex(hi, width_);
+    for (int u = firstIndex(lo); u <= u_last; ++u) setPixel(u, v, colour);
   }
 }
 
@@ -155,16 +161,15 @@ void RgbImage::disc(double cx, double cy, double radius, Rgb colour) {
     setPixel(static_cast<int>(std::lround(cx)), static_cast<int>(std::lround(cy)), colour);
     return;
   }
-  const int row_first = std::max(0, static_cast<int>(std::ceil(cy - radius)));
-  const int row_last = std::min(height_ - 1, static_cast<int>(std::floor(cy + radius)));
+  const int row_first = firstIndex(cy - radius);
+  const int row_last = lastIndex(cy + radius, height_);
   for (int v = row_first; v <= row_last; ++v) {
     double lo = std::numeric_limits<double>::infinity();
     double hi = -lo;
     addCircleChord(cx, cy, radius, v, lo, hi);
     if (lo > hi) continue;
-    const int u_first = std::max(0, static_cast<int>(std::ceil(lo)));
-    const int u_last = std::min(width_ - 1, static_cast<int>(std::floor(hi)));
-    for (int u = u_first; u <= u_last; ++u) setPixel(u, v, colour);
+    const int u_last = lastIndex(hi, width_);
+    for (int u = firstIndex(lo); u <= u_last; ++u) setPixel(u, v, colour);
   }
 }
 

@@ -159,15 +159,21 @@ RgbImage renderTopView(GlCanvas& canvas, const Scene& scene,
   std::optional<FootprintSpec> footprint = options.footprint;
   if (!footprint && scene.robot) footprint = scene.robot->spec.footprint;
   const double trajectory_px = std::max(2.0, 0.03 * s);
+  // A trial ended by a numerical error may have recorded a non-finite pose: draw the rest.
+  const auto finite = [](const TrajectorySample& p) {
+    return std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.yaw_rad);
+  };
   for (const auto& t : trajectories) {
     std::vector<Eigen::Vector3d> path;
     path.reserve(t.samples.size());
-    for (const auto& p : t.samples) path.emplace_back(p.x_m, p.y_m, 0.0);
+    for (const auto& p : t.samples) {
+      if (finite(p)) path.emplace_back(p.x_m, p.y_m, 0.0);
+    }
     canvas.drawPolyline(path, t.colour, trajectory_px, true);
     if (footprint && options.footprint_period_s > 0.0 && !t.samples.empty()) {
       double next_s = t.samples.front().t_s;
       for (const auto& p : t.samples) {
-        if (p.t_s + 1e-9 < next_s) continue;
+        if (!finite(p) || p.t_s + 1e-9 < next_s) continue;
         canvas.drawPolyline(footprintOutline(*footprint, p.x_m, p.y_m, p.yaw_rad, 0.0), t.colour,
                             1.0, true);
         next_s += options.footprint_period_s;
@@ -176,9 +182,9 @@ RgbImage renderTopView(GlCanvas& canvas, const Scene& scene,
   }
   // Crosses last, so that no later trajectory hides where a trial failed.
   for (const auto& t : trajectories) {
-    if (t.mark_end && !t.samples.empty()) {
-      drawCross(canvas, t.samples.back().x_m, t.samples.back().y_m, 0.12, s);
-    }
+    if (!t.mark_end) continue;
+    const auto last = std::find_if(t.samples.rbegin(), t.samples.rend(), finite);
+    if (last != t.samples.rend()) drawCross(canvas, last->x_m, last->y_m, 0.12, s);
   }
   if (options.draw_robot && scene.robot) {
     const Eigen::Isometry3d& pose = scene.robot->pose_world_base;
@@ -189,22 +195,27 @@ RgbImage renderTopView(GlCanvas& canvas, const Scene& scene,
   }
   RgbImage image = canvas.finish();
 
-  // Labels after the read-back: the bitmap font draws straight into the picture.
+  // Labels after the read-back: the bitmap font draws straight into the picture. The title and
+  // the legend share the top row (the margin above the corridor), wrapping when it is full.
   const int text_scale = options.width_px >= 900 ? 2 : 1;
-  int y = 6 * text_scale;
+  const int pad = 6 * text_scale;
+  int x = pad;
+  int y = pad;
   if (!options.title.empty()) {
-    drawLabel(image, 6 * text_scale, y, options.title, palette::kText, palette::kTextBackground,
-              text_scale);
-    y += (kLineAdvance + 3) * text_scale;
+    drawLabel(image, x, y, options.title, palette::kText, palette::kTextBackground, text_scale);
+    x += textWidth(options.title, text_scale) + 4 * pad;
   }
   for (const auto& [text, colour] : options.legend) {
     const int swatch = kGlyphHeight * text_scale;
-    image.fillRect(6 * text_scale - 2, y - 2,
-                   swatch + 4 + 4 * text_scale + textWidth(text, text_scale), swatch + 4,
-                   palette::kTextBackground);
-    image.fillRect(6 * text_scale, y, swatch, swatch, colour);
-    drawText(image, 6 * text_scale + swatch + 4 * text_scale, y, text, palette::kText, text_scale);
-    y += (kLineAdvance + 2) * text_scale;
+    const int entry = swatch + 4 * text_scale + textWidth(text, text_scale);
+    if (x > pad && x + entry > options.width_px - pad) {
+      x = pad;
+      y += (kLineAdvance + 3) * text_scale;
+    }
+    image.fillRect(x - 2, y - 2, entry + 4, swatch + 4, palette::kTextBackground);
+    image.fillRect(x, y, swatch, swatch, colour);
+    drawText(image, x + swatch + 4 * text_scale, y, text, palette::kText, text_scale);
+    x += entry + 2 * pad;
   }
   // A 1 m scale bar at the bottom left.
   const int bar_y = options.height_px - 8 * text_scale;

@@ -59,9 +59,9 @@ struct TopViewFraming {
 
 /// Draws the top view: floor, sunlit patches, walls, skirting (at least 2 px wide so that it
 /// shows at any scale), boxes, pillars, doors, windows, the entrance (green) and exit (red) lines,
-/// the reference line (dashed blue), then the trajectories with footprints and failure crosses,
-/// the robot, and the title, legend and a 1 m scale bar. Throws std::invalid_argument for bad
-/// options.
+/// the reference line (dashed blue), then the trajectories with footprints and failure crosses
+/// (non-finite samples skipped), the robot, and the title, legend and a 1 m scale bar. Throws
+/// std::invalid_argument for bad options.
 [[nodiscard]] RgbImage renderTopView(GlCanvas& canvas, const Scene& scene,
                                      const std::vector<TrajectoryOverlay>& trajectories,
                                      const TopViewOptions& options);

@@ -1,5 +1,6 @@
 #include "sim/render/trial_views.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -63,37 +64,53 @@ RgbImage trialFramePanel(GlCanvas& canvas, const Trial& trial, FramePanelOptions
 
 RgbImage conditionTopView(GlCanvas& canvas, const StudySpec& study, const StudyCondition& condition,
                           const std::vector<TrialRecord>& records, TopViewOptions options) {
-  // Constructing a trial draws its randomised start, boxes and sun without running it.
-  const Trial first(trialScenario(study, condition, 0), trialSeed(study.seed, condition.name, 0),
-                    condition.name, 0);
-  Scene scene = sceneOfTrial(first);
-  scene.robot.reset();
-  std::vector<TrajectoryOverlay> overlays;
-  std::map<std::string, int> outcomes;
-  int trials = 0;
-  for (const TrialRecord& r : records) {
-    if (r.condition != condition.name) continue;
-    overlays.push_back(overlayOf(r));
-    ++outcomes[r.outcome];
-    ++trials;
-  }
-  // Failures last, so that their lines lie over the successes'.
-  std::stable_partition(overlays.begin(), overlays.end(),
-                        [](const TrajectoryOverlay& o) { return !o.mark_end; });
-  if (!options.footprint) options.footprint = first.robot().spec().footprint;
-  if (options.title.empty()) {
-    options.title = study.name + ": " + condition.name + ", " + std::to_string(trials) + " trials";
-    if (study.worlds.size() > 1) {
-      options.title += " in " + std::to_string(study.worlds.size()) +
-                       " worlds (drawn: " + scene.world.name + ")";
+  options.validate();
+  // One band per world the condition's trials ran in, in the study's order: a trajectory is
+  // only meaningful over its own corridor. Trial i runs in world i % worlds (trialScenario).
+  const std::size_t world_count = std::max<std::size_t>(1, study.worlds.size());
+  const int bands = static_cast<int>(std::min<std::size_t>(world_count, std::max(1, study.trials)));
+  RgbImage image(options.width_px, options.height_px, palette::kBackground);
+  for (int band = 0; band < bands; ++band) {
+    // Constructing a trial draws its randomised start, boxes and sun without running it.
+    const Trial first(trialScenario(study, condition, band),
+                      trialSeed(study.seed, condition.name, band), condition.name, band);
+    Scene scene = sceneOfTrial(first);
+    scene.robot.reset();
+    std::vector<TrajectoryOverlay> overlays;
+    std::map<std::string, int> outcomes;
+    int trials = 0;
+    for (const TrialRecord& r : records) {
+      if (r.condition != condition.name || r.trial < 0 ||
+          static_cast<std::size_t>(r.trial) % world_count != static_cast<std::size_t>(band)) {
+        continue;
+      }
+      overlays.push_back(overlayOf(r));
+      ++outcomes[r.outcome];
+      ++trials;
     }
-  }
-  if (options.legend.empty()) {
-    for (const auto& [outcome, count] : outcomes) {
-      options.legend.emplace_back(outcome + " " + std::to_string(count), outcomeColour(outcome));
+    // Failures last, so that their lines lie over the successes'.
+    std::stable_partition(overlays.begin(), overlays.end(),
+                          [](const TrajectoryOverlay& o) { return !o.mark_end; });
+    TopViewOptions band_options = options;
+    const int top = options.height_px * band / bands;
+    band_options.height_px = options.height_px * (band + 1) / bands - top;
+    if (!band_options.footprint) band_options.footprint = first.robot().spec().footprint;
+    if (options.title.empty()) {
+      band_options.title = study.name + ": " + condition.name + ", " + std::to_string(trials) +
+                           " trials in " + scene.world.name;
     }
+    if (options.legend.empty()) {
+      for (const auto& [outcome, count] : outcomes) {
+        band_options.legend.emplace_back(outcome + " " + std::to_string(count),
+                                         outcomeColour(outcome));
+      }
+    }
+    const RgbImage part = renderTopView(canvas, scene, overlays, band_options);
+    const std::size_t row_bytes = static_cast<std::size_t>(options.width_px) * 3;
+    std::copy(part.data().begin(), part.data().end(),
+              image.data().begin() + static_cast<std::ptrdiff_t>(top * row_bytes));
   }
-  return renderTopView(canvas, scene, overlays, options);
+  return image;
 }
 
 std::string fileStem(const std::string& name) {

@@ -27,11 +27,12 @@ namespace corridor::sim::render {
 [[nodiscard]] RgbImage trialFramePanel(GlCanvas& canvas, const Trial& trial,
                                        FramePanelOptions options = {});
 
-/// One top view of a study condition: the world of its trial 0 as that trial starts (its boxes
-/// where trial 0 put them), every record of the condition drawn over it coloured by outcome with
-/// failure points crossed, and a legend counting the outcomes. Records of other conditions are
-/// ignored. When the study spreads trials over several worlds the title says that trial 0's is
-/// drawn.
+/// One top view of a study condition: a band per world its trials ran in (trial i in world
+/// i % worlds, as trialScenario picks), stacked top to bottom, each band the world as that world's
+/// first trial starts (its boxes where that trial put them) with the condition's records of that
+/// world drawn over it, coloured by outcome, failure points crossed, and the outcomes counted.
+/// Records of other conditions are ignored. Throws std::invalid_argument for bad options (or a
+/// band too small to draw).
 [[nodiscard]] RgbImage conditionTopView(GlCanvas& canvas, const StudySpec& study,
                                         const StudyCondition& condition,
                                         const std::vector<TrialRecord>& records,

@@ -89,6 +89,16 @@ TEST(RgbImage, DiscCoversItsRadius) {
   image.disc(-100, 3, 0.2, kBlue);         // off the image: nothing, no throw
 }
 
+TEST(RgbImage, ShapesFarOffThePictureClip) {
+  RgbImage image(10, 10);
+  image.drawLine(-1e12, 5, 1e12, 5, kRed);
+  for (int x = 0; x < 10; ++x) EXPECT_EQ(image.pixel(x, 5), kRed) << x;
+  EXPECT_EQ(image.pixel(5, 4), kBlack);
+  image.disc(1e15, -1e15, 1e3, kBlue);
+  image.drawLine(0, 1e300, 0, -1e300, kBlue, 1e300);  // covers everything
+  EXPECT_EQ(image.pixel(9, 9), kBlue);
+}
+
 TEST(RgbImage, BlendMixesByAlpha) {
   RgbImage image(1, 1, {0, 100, 200});
   image.blendPixel(0, 0, {200, 100, 0}, 0.5);
