@@ -97,7 +97,7 @@ RgbImage conditionTopView(GlCanvas& canvas, const StudySpec& study, const StudyC
     if (!band_options.footprint) band_options.footprint = first.robot().spec().footprint;
     if (options.title.empty()) {
       band_options.title = study.name + ": " + condition.name + ", " + std::to_string(trials) +
-                           " trials in " + scene.world.name;
+                           (trials == 1 ? " trial in " : " trials in ") + scene.world.name;
     }
     if (options.legend.empty()) {
       for (const auto& [outcome, count] : outcomes) {
