@@ -15,6 +15,7 @@ add_library(corridor_sim
   drive_limiter.cpp
   embree_ray_caster.cpp
   kinect_environment.cpp
+  navigator_record_json.cpp
   pioneer.cpp
   proportion_statistics.cpp
   robot_spec_loader.cpp
@@ -37,3 +38,5 @@ target_link_libraries(corridor_sim
   PUBLIC corridor_nav corridor_sensors Eigen3::Eigen
   PRIVATE ${BULLET_LIBRARIES} yaml-cpp embree PNG::PNG ${CORRIDOR_PCL_io_LIBRARY} ${CORRIDOR_PCL_common_LIBRARY}
           nlohmann_json::nlohmann_json corridor_warnings)
+# Snapshots build on the simulator, never the other way round.
+add_subdirectory(render)

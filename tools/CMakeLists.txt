@@ -6,12 +6,13 @@ add_executable(corridor-sim
   drive_command.cpp
   output_folder.cpp
   run_command.cpp
+  snapshot_command.cpp
   study_command.cpp
   study_progress.cpp
   validate_command.cpp
 )
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(corridor-sim PRIVATE corridor_sim CLI11::CLI11 nlohmann_json::nlohmann_json corridor_warnings)
+target_link_libraries(corridor-sim PRIVATE corridor_sim corridor_render CLI11::CLI11 nlohmann_json::nlohmann_json corridor_warnings)
 
 if(CORRIDOR_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
@@ -21,9 +22,10 @@ if(CORRIDOR_BUILD_BENCHMARKS)
     bench/navigator_bench.cpp
     bench/perception_bench.cpp
     bench/physics_bench.cpp
+    bench/snapshot_bench.cpp
     bench/trial_bench.cpp
   )
-  target_link_libraries(corridor-bench PRIVATE corridor_sim corridor_nav benchmark::benchmark
+  target_link_libraries(corridor-bench PRIVATE corridor_sim corridor_render corridor_nav benchmark::benchmark
                                                corridor_warnings)
 endif()
 if(TARGET corridor-bench)

@@ -1,7 +1,7 @@
 // A study stopped by SIGTERM or killed outright keeps every finished trial, and `study --resume`
 // runs only the missing ones: the final trials.jsonl equals an uninterrupted run's, byte for byte.
-#include <gtest/gtest.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
