@@ -16,7 +16,9 @@
 #include <thread>
 #include <utility>
 
+#include "sim/render/gl_canvas.h"
 #include "sim/render/sweep_plot.h"
+#include "sim/render/trial_views.h"
 #include "sim/spec_error.h"
 #include "sim/study.h"
 #include "sim/study_merge.h"
@@ -34,16 +36,17 @@ constexpr char kJournal[] = "trials.journal.jsonl";
 
 // What merge needs to rebuild the report: the study's name, its conditions in order, the paper,
 // and the sweep axis with each condition's value on it (none when the study is not a sweep).
-// Also what resume needs: the study file and the options it ran with.
+// Also the study file (absolute), to draw the top views again over merged trials, and what
+// resume needs: the options it ran with.
 struct StudyMeta {
   std::string name;
   std::vector<std::string> conditions;
   std::map<std::string, sim::PaperCount> paper;
   std::string sweep_axis;
   std::map<std::string, double> sweep_values;
-  std::string study_file;  // absolute; "" after a merge
-  int trials = 0;          // per condition
-  std::string shard = "0/1";
+  std::string study_file;
+  int trials = 0;             // per condition
+  std::string shard = "0/1";  // "merged" for a folder merge wrote, which cannot be resumed
 };
 
 std::string metaJson(const StudyMeta& meta) {
@@ -90,23 +93,45 @@ StudyMeta readMeta(const std::string& path) {
 }
 
 void writeResults(const std::filesystem::path& dir, const StudyMeta& meta,
-                  const std::vector<sim::TrialRecord>& records) {
+                  const std::vector<sim::TrialRecord>& records,
+                  const std::vector<std::string>& report_extra = {}) {
   std::string lines;
   for (const auto& r : records) lines += sim::toJsonLine(r) + "\n";
   sim::writeFileAtomically((dir / "trials.jsonl").string(), lines);
   const auto summaries = sim::summarise(records, meta.conditions, meta.paper, meta.sweep_values);
   sim::writeFileAtomically((dir / "summary.csv").string(), sim::summaryCsv(summaries));
   std::vector<std::string> extra_lines;
-  // A sweep gets its plot; a shard that owns no trial of any condition has no point to draw.
+  // A sweep gets its plot (a shard that owns no trial of any condition has no point to draw),
+  // linked before the other pictures.
   const auto points = sim::render::sweepPoints(summaries);
   if (!meta.sweep_axis.empty() && !points.empty()) {
     sim::render::drawSweepPlot(points, meta.name + ": success rate", meta.sweep_axis)
         .writePng((dir / "sweep.png").string());
     extra_lines.push_back("![success rate against " + meta.sweep_axis + "](sweep.png)");
+    if (!report_extra.empty()) extra_lines.push_back("");
   }
+  extra_lines.insert(extra_lines.end(), report_extra.begin(), report_extra.end());
   sim::writeFileAtomically((dir / "report.md").string(),
                            sim::reportMarkdown(meta.name, summaries, extra_lines, meta.sweep_axis));
   sim::writeFileAtomically((dir / "study.json").string(), metaJson(meta));
+}
+
+// Draws one top view per condition into `dir` and returns the report's lines linking them; adds
+// the file names to `pictures`. Throws std::runtime_error if OSMesa or a file write fails.
+std::vector<std::string> drawTopViews(const std::filesystem::path& dir, const sim::StudySpec& study,
+                                      const std::vector<sim::TrialRecord>& records,
+                                      std::vector<std::string>& pictures) {
+  std::vector<std::string> lines = {"## Top views", ""};
+  sim::render::GlCanvas canvas;
+  for (const auto& condition : study.conditions) {
+    const std::string file = "top_" + sim::render::fileStem(condition.name) + ".png";
+    sim::render::conditionTopView(canvas, study, condition, records)
+        .writePng((dir / file).string());
+    lines.insert(lines.end(),
+                 {"### " + condition.name, "", "![" + condition.name + "](" + file + ")", ""});
+    pictures.push_back(file);
+  }
+  return lines;
 }
 
 // Set by SIGINT/SIGTERM: no new trial starts, the running ones finish, the results are written.
@@ -195,7 +220,7 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
     try {
       const StudyMeta before =
           readMeta((std::filesystem::path(options.resume_dir) / "study.json").string());
-      if (before.study_file.empty()) {
+      if (before.shard == "merged" || before.study_file.empty()) {
         errors << "corridor-sim: --resume " << options.resume_dir
                << ": this folder was merged from shards; resume each shard's folder instead\n";
         return 2;
@@ -311,22 +336,33 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
 
   std::vector<std::string> order(meta.conditions);
   const auto records = sim::mergeTrials({previous, fresh}, order);
-  writeResults(dir, meta, records);
+  // One top view per condition, linked from the report.
+  std::vector<std::string> report_extra;
+  std::vector<std::string> pictures;
+  try {
+    report_extra = drawTopViews(dir, study, records, pictures);
+  } catch (const std::runtime_error& e) {
+    errors << "corridor-sim: study: cannot draw the top views: " << e.what() << '\n';
+    report_extra.clear();
+    pictures.clear();
+  }
+  writeResults(dir, meta, records, report_extra);
   sim::writeFileAtomically((dir / "timing.json").string(), timing.dump(2) + "\n");
   std::filesystem::remove(dir / kJournal);  // trials.jsonl now holds every finished trial
   int successes = 0;
   for (const auto& r : records) successes += r.outcome == "success" ? 1 : 0;
   out << study.name << ": " << successes << " of " << records.size() << " trials succeeded\n";
-  out << "wrote trials.jsonl, summary.csv, report.md, study.json"
-      << (study.sweep_axis.empty() ? "" : ", sweep.png") << " and timing.json in " << asked.out_dir
-      << '\n';
+  out << "wrote trials.jsonl, summary.csv, report.md, study.json, timing.json";
+  if (!study.sweep_axis.empty()) out << ", sweep.png";
+  for (const auto& file : pictures) out << ", " << file;
+  out << " in " << asked.out_dir << '\n';
   if (g_stop_requested.load()) {
     out << "stopped before the end: " << records.size() << " of "
         << records.size() + static_cast<std::size_t>(total) - fresh.size()
         << " trials done; finish with: corridor-sim study --resume " << asked.out_dir << '\n';
     return 128 + g_stop_signal.load();
   }
-  return 0;
+  return pictures.size() == study.conditions.size() ? 0 : 2;
 }
 
 int runMergeCommand(const std::vector<std::string>& shard_dirs, const std::string& out_dir,
@@ -339,8 +375,7 @@ int runMergeCommand(const std::vector<std::string>& shard_dirs, const std::strin
       const StudyMeta m = readMeta((dir / "study.json").string());
       if (i == 0) {
         meta = m;
-        meta.study_file.clear();  // a merged folder cannot be resumed as one run
-        meta.shard = "0/1";
+        meta.shard = "merged";
       } else if (m.name != meta.name || m.conditions != meta.conditions ||
                  m.sweep_axis != meta.sweep_axis || m.sweep_values != meta.sweep_values) {
         errors << shard_dirs[i] << ": comes from another study than " << shard_dirs[0] << '\n';
@@ -350,9 +385,24 @@ int runMergeCommand(const std::vector<std::string>& shard_dirs, const std::strin
     }
     const auto merged = sim::mergeTrials(shards, meta.conditions);
     if (!makeOutputFolder(out_dir, errors)) return 2;
-    writeResults(std::filesystem::path(out_dir), meta, merged);
+    // The shards' top views each hold their own trials: draw them again over all of them, when
+    // the study file is still where it was run from.
+    std::vector<std::string> report_extra;
+    std::vector<std::string> pictures;
+    if (!meta.study_file.empty()) {
+      try {
+        sim::StudySpec study = sim::loadStudySpec(meta.study_file);
+        if (meta.trials > 0) study.trials = meta.trials;
+        report_extra = drawTopViews(std::filesystem::path(out_dir), study, merged, pictures);
+      } catch (const std::exception& e) {
+        errors << "corridor-sim: merge: no top views: " << e.what() << '\n';
+        report_extra.clear();
+        pictures.clear();
+      }
+    }
+    writeResults(std::filesystem::path(out_dir), meta, merged, report_extra);
     out << "merged " << merged.size() << " trials from " << shard_dirs.size() << " folders into "
-        << out_dir << '\n';
+        << out_dir << (pictures.empty() ? "" : " with top views") << '\n';
     return 0;
   } catch (const std::exception& e) {
     errors << "corridor-sim: merge: " << e.what() << '\n';

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -14,8 +16,11 @@ constexpr Rgb kBlack{0, 0, 0};
 constexpr Rgb kRed{255, 0, 0};
 constexpr Rgb kBlue{0, 0, 255};
 
+// Unique per process: other checkouts on the machine may run these tests at the same time.
 std::string tempPath(const std::string& name) {
-  return (std::filesystem::path(::testing::TempDir()) / name).string();
+  return (std::filesystem::path(::testing::TempDir()) /
+          ("corridor_rgb_" + std::to_string(::getpid()) + "_" + name))
+      .string();
 }
 
 TEST(RgbImage, StartsFilledAndRejectsBadSizes) {
@@ -84,6 +89,16 @@ TEST(RgbImage, DiscCoversItsRadius) {
   image.disc(-100, 3, 0.2, kBlue);         // off the image: nothing, no throw
 }
 
+TEST(RgbImage, ShapesFarOffThePictureClip) {
+  RgbImage image(10, 10);
+  image.drawLine(-1e12, 5, 1e12, 5, kRed);
+  for (int x = 0; x < 10; ++x) EXPECT_EQ(image.pixel(x, 5), kRed) << x;
+  EXPECT_EQ(image.pixel(5, 4), kBlack);
+  image.disc(1e15, -1e15, 1e3, kBlue);
+  image.drawLine(0, 1e300, 0, -1e300, kBlue, 1e300);  // covers everything
+  EXPECT_EQ(image.pixel(9, 9), kBlue);
+}
+
 TEST(RgbImage, BlendMixesByAlpha) {
   RgbImage image(1, 1, {0, 100, 200});
   image.blendPixel(0, 0, {200, 100, 0}, 0.5);
@@ -98,6 +113,7 @@ TEST(RgbImage, PngRoundTripsAndLeavesNoPartialFile) {
   image.writePng(path);
   EXPECT_FALSE(std::filesystem::exists(path + ".partial"));
   const RgbImage back = readRgbPng(path);
+  std::filesystem::remove(path);
   ASSERT_EQ(back.width(), 7);
   ASSERT_EQ(back.height(), 5);
   EXPECT_EQ(back.data(), image.data());
@@ -118,6 +134,7 @@ TEST(RgbImage, ReadingANonPngThrows) {
   const std::string path = tempPath("not_a.png");
   std::ofstream(path) << "hello";
   EXPECT_THROW((void)readRgbPng(path), std::runtime_error);
+  std::filesystem::remove(path);
   EXPECT_THROW((void)readRgbPng(tempPath("missing.png")), std::runtime_error);
 }
 
