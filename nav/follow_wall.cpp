@@ -132,12 +132,12 @@ const FollowWallResult& FollowWall::update(const SkirtingLine& left, const Skirt
   result_.reference_valid = false;
   result_.width_estimate_valid = false;
 
-  const bool follow_right = params_.side == WallSide::kRight;
+  bool follow_right = params_.side == WallSide::kRight;
   // td_eff: the centre line's distance from the followed wall; far: from the other wall.
   const double td = params_.target_distance_m + params_.robot_half_width_m;
   const double width = params_.corridor_width_m;
   const double far = width - td;
-  const double y_ref = params_.look_ahead_m;
+  double y_ref = params_.look_ahead_m;
 
   const bool left_along = left.found && !isPerpendicular(left, params_);
   const bool right_along = right.found && !isPerpendicular(right, params_);
@@ -185,6 +185,14 @@ const FollowWallResult& FollowWall::update(const SkirtingLine& left, const Skirt
     }
     corridor_yaw_odom_ = wrapAngle(yaw);
     have_corridor_yaw_ = true;
+  }
+  // Turned more than 90 degrees from the corridor (round an obstacle, say), the robot sees the
+  // followed wall on its other side and the corridor continuing behind it. Eqs. 4-8 assume a
+  // robot heading down the corridor; taken literally they would lead it back the way it came.
+  // So the other side is followed and the goal put look-ahead behind, down the corridor.
+  if (std::abs(wrapAngle(corridor_yaw_odom_ - pose_odom_base.yaw_rad)) > std::numbers::pi / 2) {
+    follow_right = !follow_right;
+    y_ref = -y_ref;
   }
 
   PaperLine reference;

@@ -232,5 +232,23 @@ TEST(FollowWallTest, ParamsValidateNamesFieldAndValue) {
   EXPECT_THROW(FollowWall{params}, std::invalid_argument);
 }
 
+TEST(FollowWallTest, TurnedBackUpTheCorridorTheGoalStaysDownItOnTheFollowedSide) {
+  // Round an obstacle the robot may turn past 90 degrees. The walls then appear swapped (the
+  // followed right wall on its left) and the goal must still lie down the corridor, td from the
+  // right wall: behind the robot, not ahead of it.
+  FollowWall wall;
+  wall.update(wallLine(kLeftWallY, 0.0, 0.0), wallLine(kRightWallY, 0.0, 0.0), {}, 0.0);
+  for (const double yaw_deg : {150.0, 180.0, -160.0}) {
+    const double yaw = yaw_deg * kDeg;
+    // Seen from the turned robot, the world's right wall is on its left.
+    const FollowWallResult& r = wall.update(wallLine(kRightWallY, 0.0, yaw),
+                                            wallLine(kLeftWallY, 0.0, yaw), {0, 0, yaw}, 0.1);
+    ASSERT_TRUE(r.reference_valid) << yaw_deg;
+    const Pose2 goal = Pose2{0, 0, yaw}.compose({r.goal_base.x(), r.goal_base.y(), 0.0});
+    EXPECT_GT(goal.x_m, 1.0) << yaw_deg << ": down the corridor, as at the start";
+    EXPECT_NEAR(goal.y_m, kRightWallY + kTdEff, 0.15) << yaw_deg;
+  }
+}
+
 }  // namespace
 }  // namespace corridor::nav
