@@ -7,6 +7,22 @@ find_package(nlohmann_json 3 REQUIRED)
 # PCL found directly, as in nav/ (its package file drags in VTK): only depth_pcd.cpp uses it.
 find_library(CORRIDOR_PCL_io_LIBRARY pcl_io REQUIRED)
 
+# Reading and checking the YAML files a user writes (worlds, robots, lighting, scenarios, studies).
+# A library of its own so that the loaders' fuzz target (tests/fuzz) builds without Bullet, Embree
+# or the simulation; corridor_sim re-exports it.
+add_library(corridor_spec
+  lighting_spec_loader.cpp
+  robot_spec_loader.cpp
+  scenario_spec_loader.cpp
+  spec_error.cpp
+  spec_file.cpp
+  study_spec_loader.cpp
+  world_spec_loader.cpp
+  yaml_reader.cpp
+)
+target_include_directories(corridor_spec PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(corridor_spec PUBLIC corridor_nav corridor_sensors PRIVATE yaml-cpp corridor_warnings)
+
 add_library(corridor_sim
   bullet_ray_caster.cpp
   corridor_solids.cpp
@@ -17,23 +33,17 @@ add_library(corridor_sim
   kinect_environment.cpp
   pioneer.cpp
   proportion_statistics.cpp
-  robot_spec_loader.cpp
-  scenario_spec_loader.cpp
   solid_mesh.cpp
-  spec_error.cpp
-  spec_file.cpp
   study.cpp
   study_merge.cpp
   study_report.cpp
   trial_record_json.cpp
   trial.cpp
   world.cpp
-  world_spec_loader.cpp
-  yaml_reader.cpp
 )
 target_include_directories(corridor_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(corridor_sim SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS} ${CORRIDOR_PCL_INCLUDE_DIR})
 target_link_libraries(corridor_sim
-  PUBLIC corridor_nav corridor_sensors Eigen3::Eigen
-  PRIVATE ${BULLET_LIBRARIES} yaml-cpp embree PNG::PNG ${CORRIDOR_PCL_io_LIBRARY} ${CORRIDOR_PCL_common_LIBRARY}
+  PUBLIC corridor_spec corridor_nav corridor_sensors Eigen3::Eigen
+  PRIVATE ${BULLET_LIBRARIES} embree PNG::PNG ${CORRIDOR_PCL_io_LIBRARY} ${CORRIDOR_PCL_common_LIBRARY}
           nlohmann_json::nlohmann_json corridor_warnings)

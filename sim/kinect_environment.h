@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "sensors/kinect.h"
+#include "sim/lighting_spec.h"  // loadLighting, for the callers that pair it with the environment
 #include "sim/world.h"
 
 namespace corridor::sim {
@@ -18,11 +19,5 @@ std::vector<sensors::WindowOpening> windowOpenings(const WorldSpec& spec);
 /// Everything the Kinect's light model needs from a world under `lighting`.
 sensors::KinectEnvironment makeKinectEnvironment(const World& world,
                                                  const sensors::Lighting& lighting);
-
-/// Reads a lighting file (`scenarios/lighting/*.yaml`); throws SpecError.
-sensors::Lighting loadLighting(const std::string& path);
-
-/// Same as loadLighting, from text, naming it `file_name` in messages.
-sensors::Lighting parseLighting(const std::string& text, const std::string& file_name);
 
 }  // namespace corridor::sim

@@ -61,4 +61,8 @@ struct ScenarioSpec {
 /// relative to the scenario file). Throws SpecError (`FILE:LINE:COL: key.path: problem`).
 ScenarioSpec loadScenarioSpec(const std::string& path);
 
+/// Same as loadScenarioSpec, from text, naming it `file_name` in messages; the files it names are
+/// found relative to `file_name`'s folder.
+ScenarioSpec parseScenarioSpec(const std::string& text, const std::string& file_name);
+
 }  // namespace corridor::sim

@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <variant>
 
-#include "sim/kinect_environment.h"
+#include "sim/lighting_spec.h"
 #include "sim/scenario_spec.h"
 #include "sim/spec_fragments.h"
 #include "sim/yaml_reader.h"
@@ -309,6 +309,10 @@ UniformRange readDegreeRange(const NodeRef& node, Bounds bounds_deg) {
 
 ScenarioSpec loadScenarioSpec(const std::string& path) {
   return readScenario(NodeRef::loadFile(path));
+}
+
+ScenarioSpec parseScenarioSpec(const std::string& text, const std::string& file_name) {
+  return readScenario(NodeRef::loadString(text, file_name));
 }
 
 }  // namespace corridor::sim

@@ -16,4 +16,8 @@ const char* specKindName(SpecKind kind);
 /// then loads and checks it fully. Throws SpecError on the first problem.
 SpecKind validateSpecFile(const std::string& path);
 
+/// Same as validateSpecFile, from text, naming it `file_name` in messages; the files a scenario or
+/// study names are found relative to `file_name`'s folder.
+SpecKind validateSpecText(const std::string& text, const std::string& file_name);
+
 }  // namespace corridor::sim

@@ -7,31 +7,10 @@
 
 #include "sim/scenario_spec.h"
 #include "sim/study_report.h"
+#include "sim/study_spec.h"
 #include "sim/trial_record.h"
 
 namespace corridor::sim {
-
-/// One condition of a study: a name, the scenario with the condition's overrides applied, and
-/// the paper's count to compare with.
-struct StudyCondition {
-  std::string name;
-  ScenarioSpec scenario;
-  PaperCount paper;
-};
-
-/// Everything a study YAML file says.
-struct StudySpec {
-  std::string name;
-  std::string source_file;
-  int trials = 30;  ///< per condition
-  std::uint64_t seed = 1;
-  std::vector<StudyCondition> conditions;
-  /// Trial i of every condition runs in worlds[i % worlds.size()] (empty: the scenario's world).
-  std::vector<WorldSpec> worlds;
-};
-
-/// Reads and checks a study file and every file it names; throws SpecError.
-StudySpec loadStudySpec(const std::string& path);
 
 /// The seed of trial `index` of `condition`: derived from the study seed alone, so any trial
 /// replays by itself.

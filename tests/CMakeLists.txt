@@ -38,6 +38,7 @@ corridor_test(sim_tests
     sim/pioneer_test.cpp
     sim/proportion_statistics_test.cpp
     sim/robot_spec_loader_test.cpp
+    sim/spec_text_test.cpp
     sim/trial_test.cpp
     sim/study_merge_test.cpp
     sim/study_report_test.cpp

@@ -1,0 +1,38 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/scenario_spec.h"
+#include "sim/study_report.h"
+
+namespace corridor::sim {
+
+/// One condition of a study: a name, the scenario with the condition's overrides applied, and
+/// the paper's count to compare with.
+struct StudyCondition {
+  std::string name;
+  ScenarioSpec scenario;
+  PaperCount paper;
+};
+
+/// Everything a study YAML file says.
+struct StudySpec {
+  std::string name;
+  std::string source_file;
+  int trials = 30;  ///< per condition
+  std::uint64_t seed = 1;
+  std::vector<StudyCondition> conditions;
+  /// Trial i of every condition runs in worlds[i % worlds.size()] (empty: the scenario's world).
+  std::vector<WorldSpec> worlds;
+};
+
+/// Reads and checks a study file and every file it names; throws SpecError.
+StudySpec loadStudySpec(const std::string& path);
+
+/// Same as loadStudySpec, from text, naming it `file_name` in messages; the files it names are
+/// found relative to `file_name`'s folder.
+StudySpec parseStudySpec(const std::string& text, const std::string& file_name);
+
+}  // namespace corridor::sim
