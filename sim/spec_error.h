@@ -13,7 +13,8 @@ struct SpecLocation {
   std::string key_path;  ///< dotted path from the document root, e.g. "boxes[2].size_m"
 };
 
-/// A user's file is wrong. what() is one line, `FILE:LINE:COL: key.path: what is wrong`.
+/// A user's file is wrong. what() is one line, `FILE:LINE:COL: key.path: what is wrong`, with any
+/// control character from the file (a newline in a quoted value or key) written as an escape.
 class SpecError : public std::runtime_error {
  public:
   /// Builds the one-line message from the location and the problem.

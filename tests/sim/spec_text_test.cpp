@@ -63,5 +63,34 @@ TEST(SpecText, NamedFilesResolveAgainstTheTextsFolder) {
   EXPECT_THROW((void)validateSpecText("name: x\ncolour: red\n", here), SpecError);
 }
 
+// Found by the fuzzer: a carriage return before a number ("forward_m: \r0.190") went into the
+// message unescaped and split the one-line error in two. So could a newline in a quoted value or
+// key, or in a name the message quotes.
+TEST(SpecText, ControlCharactersFromTheFileAreEscapedInTheOneLineMessage) {
+  const std::string file = kSource + "/scenarios/lighting/fuzzed.yaml";
+  const auto message = [&](const std::string& text) {
+    try {
+      (void)parseLighting(text, file);
+    } catch (const SpecError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no SpecError");
+  };
+  const std::string raw_return = message("name: n\nambient_irradiance_w_m2: \r4\n");
+  EXPECT_EQ(raw_return.find_first_of("\r\n"), std::string::npos) << raw_return;
+  EXPECT_NE(raw_return.find("got '\\r4'"), std::string::npos) << raw_return;
+  EXPECT_EQ(
+      message("name: n\nambient_irradiance_w_m2: \"4\\r2\"\n"),
+      file + ":2:26: ambient_irradiance_w_m2: expected a number, got the quoted text '4\\r2'");
+  EXPECT_EQ(message("name: n\nambient_irradiance_w_m2: 1\n\"x\\ny\\u0001\": 1\n"),
+            file + ":3:1: x\\ny\\x01: unknown key");
+  try {
+    (void)parseLighting("name: n\nambient_irradiance_w_m2: \"4\\r2\"\n", file);
+    ADD_FAILURE() << "no SpecError";
+  } catch (const SpecError& e) {
+    EXPECT_EQ(e.problem(), "expected a number, got the quoted text '4\r2'");  // kept as written
+  }
+}
+
 }  // namespace
 }  // namespace corridor::sim
