@@ -31,7 +31,7 @@ target_link_libraries(corridor_nav PUBLIC Eigen3::Eigen PRIVATE corridor_warning
 # PCL stays private: only perception.cpp includes it, and no public header names a PCL type.
 target_include_directories(corridor_nav SYSTEM PRIVATE ${CORRIDOR_PCL_INCLUDE_DIR})
 target_link_libraries(corridor_nav PRIVATE ${CORRIDOR_PCL_LIBRARIES})
-if(CORRIDOR_SANITIZE)
+if(CORRIDOR_SANITIZE OR CORRIDOR_FUZZ)
   # Under AddressSanitizer Eigen stops trusting malloc's 16-byte alignment and switches to its
   # handmade allocator; the prebuilt PCL was compiled trusting it. Eigen's allocator is inline,
   # so the two configurations meet in one process (PCL allocates a model through our copy and

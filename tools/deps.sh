@@ -10,10 +10,13 @@ CORRIDOR_PACKAGES=(
   libembree-dev
 )
 
+# corridor_install_missing_packages [PACKAGE...]: those given (default: CORRIDOR_PACKAGES).
 corridor_install_missing_packages() {
+  local wanted=("$@")
+  if [ ${#wanted[@]} -eq 0 ]; then wanted=("${CORRIDOR_PACKAGES[@]}"); fi
   local missing=()
   local package
-  for package in "${CORRIDOR_PACKAGES[@]}"; do
+  for package in "${wanted[@]}"; do
     if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
       missing+=("$package")
     fi

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Fuzzes the YAML loaders with libFuzzer for SECONDS (default 60) and fails on any finding.
+#   tools/fuzz.sh [SECONDS]
+# Builds tests/fuzz/yaml_loaders_fuzz with clang, ASan and UBSan (preset "fuzz", build/fuzz),
+# seeds it with worlds/, scenarios/ and past findings (tests/fuzz/regressions/), keeps the inputs
+# it learns from in build/fuzz/corpus (so a second run starts where the first stopped) and writes
+# a failing input to build/fuzz/findings/. Replay one with:
+#   build/fuzz/tests/fuzz/yaml_loaders_fuzz FILE
+set -euo pipefail
+cd "$(dirname "$0")/.."
+source tools/deps.sh
+
+seconds="${1:-60}"
+case "$seconds" in
+  "" | *[!0-9]*) echo "tools/fuzz.sh: SECONDS must be a whole number, got '$seconds'" >&2; exit 2 ;;
+esac
+
+corridor_install_missing_packages
+# libFuzzer comes with clang; a machine set up for the other builds may lack both.
+corridor_install_missing_packages clang-14 libclang-rt-14-dev
+export CCACHE_BASEDIR="$PWD"
+cmake --preset fuzz
+cmake --build --preset fuzz
+
+out=build/fuzz
+mkdir -p "$out/corpus" "$out/findings"
+# The dictionary: YAML syntax, then every quoted key the loaders read (regenerated each run).
+{
+  cat tests/fuzz/yaml_syntax.dict
+  grep -ohE '"[a-z][a-z0-9_]*"' sim/*_loader.cpp sim/spec_file.cpp | sort -u
+} > "$out/yaml_loaders.dict"
+
+log="$out/fuzz.log"
+echo "corridor-sim: fuzzing the YAML loaders for ${seconds} s (log: $log)"
+if ! "$out/tests/fuzz/yaml_loaders_fuzz" "$out/corpus" worlds scenarios tests/fuzz/regressions \
+    -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
+    -dict="$out/yaml_loaders.dict" -artifact_prefix="$out/findings/" -print_final_stats=1 \
+    > "$log" 2>&1; then
+  tail -n 60 "$log"
+  echo "tools/fuzz.sh: a finding; the input is in $out/findings/" >&2
+  exit 1
+fi
+grep -E "^(Done|stat::number_of_executed_units|stat::new_units_added)" "$log" || tail -n 5 "$log"

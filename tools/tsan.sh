@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Runs the study tests under ThreadSanitizer and fails on any report: runStudy with one and two
+# threads, sharded and merged (sim_tests Study.*), and the CLI's study, shard and merge round trip
+# (tools_tests ValidateCli.StudyShardsMergeIntoTheUnshardedBytes, whose corridor-sim children are
+# instrumented too). Preset "tsan", build/tsan; builds only the targets those tests need.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+source tools/deps.sh
+
+corridor_install_missing_packages
+export CCACHE_BASEDIR="$PWD"
+# A report makes the process exit 66, so the test (or the CLI child inside it) fails. Set before
+# the build too: listing the tests after linking them runs the instrumented executables.
+export TSAN_OPTIONS="halt_on_error=1 exitcode=66 second_deadlock_stack=1 suppressions=$PWD/tools/tsan.supp"
+cmake --preset tsan
+cmake --build --preset tsan
+build/tsan/tests/sim_tests --gtest_filter='Study.*'
+build/tsan/tests/tools_tests --gtest_filter='ValidateCli.StudyShardsMergeIntoTheUnshardedBytes'
