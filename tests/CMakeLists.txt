@@ -1,4 +1,6 @@
 find_package(GTest REQUIRED)
+find_package(PNG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 include(GoogleTest)
 
 # One executable per module keeps link times short; tests mirror the source tree.
@@ -17,6 +19,7 @@ corridor_test(nav_tests
     nav/camera_mount_test.cpp
     nav/follow_wall_test.cpp
     nav/ground_transform_test.cpp
+    nav/navigator_faults_test.cpp
     nav/navigator_test.cpp
     nav/nearness_diagram_test.cpp
     nav/occupancy_grid_test.cpp
@@ -39,20 +42,46 @@ corridor_test(sim_tests
     sim/proportion_statistics_test.cpp
     sim/robot_spec_loader_test.cpp
     sim/spec_text_test.cpp
+    sim/trial_faults_test.cpp
     sim/trial_test.cpp
     sim/study_merge_test.cpp
     sim/study_report_test.cpp
+    sim/study_spec_test.cpp
     sim/trial_record_json_test.cpp
     sim/world_spec_loader_test.cpp
     sim/world_test.cpp
   LIBS corridor_sim)
+corridor_test(render_tests
+  SOURCES
+    sim/render/bitmap_font_test.cpp
+    sim/render/chase_view_test.cpp
+    sim/render/condition_view_test.cpp
+    sim/render/frame_export_test.cpp
+    sim/render/rgb_image_test.cpp
+    sim/render/sweep_plot_test.cpp
+    sim/render/top_view_test.cpp
+  LIBS corridor_render PNG::PNG nlohmann_json::nlohmann_json)
 corridor_test(tools_tests
   SOURCES
+    tools/bad_input_catalogue_test.cpp
+    tools/snapshot_cli_test.cpp
     tools/study_progress_test.cpp
+    tools/study_resume_test.cpp
     tools/validate_cli_test.cpp
     ${PROJECT_SOURCE_DIR}/tools/study_progress.cpp
-  LIBS corridor_sim)
+  LIBS corridor_render nlohmann_json::nlohmann_json)
 add_dependencies(tools_tests corridor-sim)
 
 add_test(NAME DependencyRule
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/dependency_rule_test.sh ${PROJECT_SOURCE_DIR})
+
+# A real single-node Slurm (Debian's packages, private munge socket and slurm.conf) running a
+# sharded study and its merge. Registered only in the non-sanitizer build: CI runs both builds,
+# and one Slurm run is enough (the shards exercise the same code the study tests already cover
+# under the sanitizers). Exit 77 = skipped: the Slurm packages could not be installed.
+if(NOT CORRIDOR_SANITIZE)
+  add_test(NAME SlurmStudy
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/slurm_study_test.sh
+                   $<TARGET_FILE:corridor-sim> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(SlurmStudy PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+endif()

@@ -1,57 +1,25 @@
 // Runs the real corridor-sim binary, as a user would, and checks exit codes and messages.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include "tests/tools/cli_runner.h"
+
 namespace {
 
-const std::string kSource = CORRIDOR_SOURCE_DIR;
-const std::string kExe = CORRIDOR_SIM_EXE;
+using corridor::testing::kSource;
+using Result = corridor::testing::CliResult;
 
-struct Result {
-  int status = -1;
-  std::string output;  // stdout and stderr together
-};
-
-Result run(const std::string& arguments) {
-  Result result;
-  const std::string command = kExe + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    result.output.append(buffer.data(), n);
-  const int raw = pclose(pipe);
-  result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return result;
+Result run(const std::string& arguments) { return corridor::testing::runCli(arguments); }
+std::string readAll(const std::filesystem::path& path) {
+  return corridor::testing::readWholeFile(path);
 }
 
-class ValidateCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("corridor_validate_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    const auto path = dir_ / name;
-    std::ofstream(path, std::ios::binary) << text;
-    return path.string();
-  }
-  std::filesystem::path dir_;
-};
+class ValidateCli : public corridor::testing::ScratchFolderTest {};
 
 TEST_F(ValidateCli, ShippedFilesAreValidAndPrintNothing) {
   const Result r =
@@ -158,13 +126,6 @@ TEST_F(ValidateCli, CaptureWritesAFrameThatReadsBack) {
   EXPECT_NE(bad.output.find("--resolution"), std::string::npos) << bad.output;
 }
 
-std::string readAll(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 TEST_F(ValidateCli, StudyShardsMergeIntoTheUnshardedBytes) {
   const std::string scenario =
       write("short.yaml", "name: short\nworld: " + kSource +
@@ -188,10 +149,17 @@ TEST_F(ValidateCli, StudyShardsMergeIntoTheUnshardedBytes) {
   EXPECT_EQ(std::count(lines.begin(), lines.end(), '\n'), 4);
   EXPECT_EQ(lines, readAll(merged / "trials.jsonl"));
   EXPECT_EQ(readAll(all / "report.md"), readAll(merged / "report.md"));
+  // Merge draws the top views again over all trials: the same pictures as unsharded.
+  for (const char* name : {"top_night.png", "top_day.png"}) {
+    EXPECT_FALSE(readAll(all / name).empty()) << name;
+    EXPECT_EQ(readAll(all / name), readAll(merged / name)) << name;
+    EXPECT_NE(readAll(s0 / name), readAll(merged / name)) << name;  // a shard's holds only its own
+  }
   EXPECT_NE(readAll(all / "report.md").find("28/30"), std::string::npos);
   for (const char* name : {"summary.csv", "study.json", "timing.json"}) {
     EXPECT_TRUE(std::filesystem::exists(all / name)) << name;
   }
+  EXPECT_FALSE(std::filesystem::exists(all / "sweep.png"));  // not a sweep study
   const Result bad_shard = run("study " + study + " --shard 3/2 --out " + (dir_ / "x").string());
   EXPECT_EQ(bad_shard.status, 2);
   EXPECT_NE(bad_shard.output.find("--shard 3/2"), std::string::npos) << bad_shard.output;
@@ -209,6 +177,43 @@ TEST_F(ValidateCli, StudyShardsMergeIntoTheUnshardedBytes) {
   EXPECT_EQ(run("run " + study + " --seed " + seed).status, 2);  // no --condition
   const Result json = run("run " + scenario + " --seed 5 --json");
   EXPECT_EQ(json.output, readAll(dir_ / "one" / "trial.json"));
+}
+
+TEST_F(ValidateCli, SweepStudyDrawsItsPlotAndMergeRedrawsIt) {
+  write("short.yaml", "name: short\nworld: " + kSource + "/worlds/paper_corridor.yaml\nrobot: " +
+                          kSource + "/worlds/robots/pioneer2at.yaml\nlighting: " + kSource +
+                          "/scenarios/lighting/night.yaml\nstart: {x_m: 1, y_m: -0.65}\n"
+                          "success: {time_limit_s: 0.3}\n");
+  const std::string study =
+      write("sweep.yaml",
+            "name: tiny_sweep\nsweep_axis: top speed, m/s\nscenario: short.yaml\ntrials: 2\n"
+            "conditions:\n"
+            "  - {name: slow, navigation: {velocity: {max_linear_mps: 0.3}}, sweep_value: 0.3}\n"
+            "  - {name: fast, navigation: {velocity: {max_linear_mps: 0.7}}, sweep_value: 0.7}\n");
+  const auto all = dir_ / "all", s0 = dir_ / "s0", s1 = dir_ / "s1", merged = dir_ / "merged";
+  const Result r = run("study " + study + " --threads 2 --out " + all.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string png = readAll(all / "sweep.png");
+  ASSERT_GT(png.size(), 8u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  EXPECT_NE(readAll(all / "report.md").find("](sweep.png)"), std::string::npos);
+  EXPECT_NE(readAll(all / "summary.csv").find(",0.7\n"), std::string::npos);
+  EXPECT_NE(readAll(all / "study.json").find("\"sweep_axis\": \"top speed, m/s\""),
+            std::string::npos);
+  ASSERT_EQ(run("study " + study + " --threads 1 --shard 0/2 --out " + s0.string()).status, 0);
+  ASSERT_EQ(run("study " + study + " --threads 1 --shard 1/2 --out " + s1.string()).status, 0);
+  const Result m = run("merge " + s0.string() + " " + s1.string() + " --out " + merged.string());
+  ASSERT_EQ(m.status, 0) << m.output;
+  EXPECT_EQ(readAll(merged / "sweep.png"), png);
+  EXPECT_EQ(readAll(merged / "summary.csv"), readAll(all / "summary.csv"));
+  // Shards of another sweep (other values) do not merge with these.
+  std::string other = readAll(s1 / "study.json");
+  other.replace(other.find("0.7"), 3, "0.8");
+  write("s1/study.json", other);
+  const Result mixed =
+      run("merge " + s0.string() + " " + s1.string() + " --out " + (dir_ / "mixed").string());
+  EXPECT_EQ(mixed.status, 2);
+  EXPECT_NE(mixed.output.find("comes from another study"), std::string::npos) << mixed.output;
 }
 
 }  // namespace
