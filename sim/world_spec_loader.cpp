@@ -114,7 +114,9 @@ bool footprintsOverlap(const BoxSpec& a, const BoxSpec& b) {
   const Rect ra = rect(a), rb = rect(b);
   const double dx = rb.cx - ra.cx, dy = rb.cy - ra.cy;
   for (const Rect* r : {&ra, &rb}) {
-    for (const auto& [ax, ay] : {std::pair{r->ux, r->uy}, std::pair{-r->uy, r->ux}}) {
+    for (const auto& axis : {std::pair{r->ux, r->uy}, std::pair{-r->uy, r->ux}}) {
+      // Plain copies: clang 14 cannot capture structured bindings in a lambda (the fuzz build).
+      const double ax = axis.first, ay = axis.second;
       auto reach = [&](const Rect& q) {
         return q.hx * std::abs(q.ux * ax + q.uy * ay) + q.hy * std::abs(-q.uy * ax + q.ux * ay);
       };
