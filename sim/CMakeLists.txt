@@ -11,6 +11,7 @@ find_library(CORRIDOR_PCL_io_LIBRARY pcl_io REQUIRED)
 # A library of its own so that the loaders' fuzz target (tests/fuzz) builds without Bullet, Embree
 # or the simulation; corridor_sim re-exports it.
 add_library(corridor_spec
+  footprint_geometry.cpp
   lighting_spec_loader.cpp
   robot_spec_loader.cpp
   scenario_spec_loader.cpp

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <set>
 
+#include "sim/footprint_geometry.h"
 #include "sim/world_spec.h"
 #include "sim/yaml_reader.h"
 
@@ -97,33 +98,15 @@ BoxSpec readBox(const NodeRef& node, std::size_t index, const CorridorSpec& corr
   return b;
 }
 
-// Whether the footprints of two boxes overlap (separating-axis test on the two rectangles);
-// touching is allowed, interpenetrating bodies would be thrown apart by the physics.
+// Whether the footprints of two boxes overlap. Touching is allowed (each footprint is shrunk by
+// a micrometre); interpenetrating bodies would be thrown apart by the physics.
 bool footprintsOverlap(const BoxSpec& a, const BoxSpec& b) {
-  struct Rect {
-    double cx, cy, ux, uy, hx, hy;  // centre, unit x axis, half extents
+  constexpr double kTouchM = 1e-6;
+  auto footprint = [](const BoxSpec& box) {
+    return rectangle({box.x_m, box.y_m}, box.yaw_rad, 0.5 * box.size_m[0] - kTouchM,
+                     0.5 * box.size_m[1] - kTouchM);
   };
-  auto rect = [](const BoxSpec& box) {
-    return Rect{box.x_m,
-                box.y_m,
-                std::cos(box.yaw_rad),
-                std::sin(box.yaw_rad),
-                0.5 * box.size_m[0],
-                0.5 * box.size_m[1]};
-  };
-  const Rect ra = rect(a), rb = rect(b);
-  const double dx = rb.cx - ra.cx, dy = rb.cy - ra.cy;
-  for (const Rect* r : {&ra, &rb}) {
-    for (const auto& axis : {std::pair{r->ux, r->uy}, std::pair{-r->uy, r->ux}}) {
-      // Plain copies: clang 14 cannot capture structured bindings in a lambda (the fuzz build).
-      const double ax = axis.first, ay = axis.second;
-      auto reach = [&](const Rect& q) {
-        return q.hx * std::abs(q.ux * ax + q.uy * ay) + q.hy * std::abs(-q.uy * ax + q.ux * ay);
-      };
-      if (std::abs(dx * ax + dy * ay) >= reach(ra) + reach(rb) - 1e-9) return false;
-    }
-  }
-  return true;
+  return polygonDistance(footprint(a), footprint(b)) == 0.0;
 }
 
 WindowSpec readWindow(const NodeRef& node, std::size_t index, const CorridorSpec& corridor,

@@ -95,6 +95,25 @@ TEST(WorldSpecLoader, ReadsEveryKeyOfTheSmallWorld) {
   EXPECT_DOUBLE_EQ(w.windows[0].sill_height_m, 0.9);
 }
 
+// kValid with a second box, b2, written after b1.
+std::string withSecondBox(const std::string& box) {
+  const std::string b1 = "position_m: [5.0, 0.0]}\n";
+  std::string text = kValid;
+  return text.insert(text.find(b1) + b1.size(),
+                     "  - {name: b2, size_m: [0.4, 0.4, 0.5], " + box + "}\n");
+}
+
+TEST(WorldSpecLoader, BoxesMayTouchButNotOverlap) {
+  // b1 spans x 4.8-5.2; a box from 5.2 on touches it, one turned 45 deg at 5.45 reaches 5.17.
+  EXPECT_EQ(parseWorldSpec(withSecondBox("position_m: [5.4, 0.0]"), "w.yaml").boxes.size(), 2u);
+  EXPECT_THROW(
+      (void)parseWorldSpec(withSecondBox("position_m: [5.45, 0.0], yaw_deg: 45"), "w.yaml"),
+      SpecError);
+  EXPECT_EQ(
+      parseWorldSpec(withSecondBox("position_m: [5.5, 0.0], yaw_deg: 45"), "w.yaml").boxes.size(),
+      2u);
+}
+
 TEST(WorldSpecLoader, UnknownKeyIsNamedWithASuggestion) {
   // A misspelt required key is pointed at as the likely culprit.
   expectError(replaceLine(kValid, 3, "  lenght_m: 10.0"), 3, "corridor.length_m",

@@ -51,14 +51,20 @@ corridor::sim::render::TopViewOptions benchOptions() {
   return options;
 }
 
-// The context is made once, as the study command makes one for all its pictures; each iteration
-// renders the view, reads it back and writes the PNG.
-void BM_Snapshot(benchmark::State& state) {
+// The paper's corridor with its reference line, as both benchmarks draw it.
+corridor::sim::render::Scene benchScene() {
   const corridor::sim::ScenarioSpec scenario =
       corridor::sim::loadScenarioSpec(kSourceDir + "/scenarios/paper_trial.yaml");
   corridor::sim::render::Scene scene =
       corridor::sim::render::sceneOfWorld(scenario.world, scenario.lighting);
   scene.reference_y_m = -0.65;
+  return scene;
+}
+
+// The context is made once, as the study command makes one for all its pictures; each iteration
+// renders the view, reads it back and writes the PNG.
+void BM_Snapshot(benchmark::State& state) {
+  const corridor::sim::render::Scene scene = benchScene();
   const auto trajectories = studyTrajectories();
   const auto options = benchOptions();
   const std::string path =
@@ -75,11 +81,7 @@ BENCHMARK(BM_Snapshot)->Name("BM_Snapshot/top720")->Unit(benchmark::kMillisecond
 // The same once with a fresh context, as `corridor-sim snapshot` pays it: Mesa sets up its
 // pipeline on the first picture.
 void BM_SnapshotColdContext(benchmark::State& state) {
-  const corridor::sim::ScenarioSpec scenario =
-      corridor::sim::loadScenarioSpec(kSourceDir + "/scenarios/paper_trial.yaml");
-  corridor::sim::render::Scene scene =
-      corridor::sim::render::sceneOfWorld(scenario.world, scenario.lighting);
-  scene.reference_y_m = -0.65;
+  const corridor::sim::render::Scene scene = benchScene();
   const auto trajectories = studyTrajectories();
   const auto options = benchOptions();
   const std::string path =
