@@ -2,9 +2,18 @@
 find_package(Threads REQUIRED)
 add_library(corridor_sensors
   kinect.cpp
+  kinect_pixel_passes.cpp
   kinect_intrinsics.cpp
   lighting.cpp
   pixel_random.cpp
 )
 target_include_directories(corridor_sensors PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(corridor_sensors PUBLIC corridor_nav Eigen3::Eigen Threads::Threads PRIVATE corridor_warnings)
+# No fused multiply-add, so that a frame is bit-identical whatever instruction set a build targets
+# (the pixel passes run an AVX2 clone where the CPU has it). The pixel passes are written to
+# vectorise: -O3 in every build type (-O2's cost model refuses them), `omp simd` loops without
+# OpenMP's runtime, and no errno or trap semantics (which forbid if-converting sqrt and division);
+# none of these changes a computed value.
+target_compile_options(corridor_sensors PRIVATE -ffp-contract=off)
+set_source_files_properties(kinect_pixel_passes.cpp PROPERTIES COMPILE_OPTIONS
+  "-O3;-fopenmp-simd;-fno-math-errno;-fno-trapping-math")

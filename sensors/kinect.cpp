@@ -1,5 +1,7 @@
 #include "sensors/kinect.h"
 
+#include "sensors/kinect_pixel_passes.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -17,14 +19,6 @@ constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr float kSurfaceOffsetM = 1e-3f;
 // The Nguyen angle terms blow up at 90 deg; the model was fitted up to about 80 deg.
 constexpr double kMaxModelAngleRad = 85.0 * kDegToRad;
-
-// Nguyen, Izadi & Lovell 2012: axial sigma at depth z, `angle_factor` = theta^2 / (pi/2 - theta)^2.
-template <typename Real>
-Real nguyenAxialSigma(Real z_m, Real angle_factor) {
-  const Real offset = z_m - Real(0.4);
-  return Real(0.0012) + Real(0.0019) * offset * offset +
-         Real(0.0001) / std::sqrt(z_m) * angle_factor;
-}
 
 // Runs fn(band, row_begin, row_end) over `threads` bands of rows; bands are contiguous and fixed
 // by the row count alone, so the work each pixel gets does not depend on scheduling.
@@ -75,7 +69,7 @@ void KinectParams::validate() const {
   positive("projector_irradiance_at_1m_w_m2", projector_irradiance_at_1m_w_m2);
   positive("sensor_floor_irradiance_w_m2", sensor_floor_irradiance_w_m2);
   positive("contrast_threshold", contrast_threshold);
-  positive("contrast_softness", contrast_softness);
+  if (contrast_softness < 1 || contrast_softness > 16) fail("contrast_softness", contrast_softness);
   if (!(sun_blind_radius_deg >= 0.0 && sun_blind_radius_deg < 90.0))
     fail("sun_blind_radius_deg", sun_blind_radius_deg);
   if (threads < 1 || threads > 256) fail("threads", threads);
@@ -88,10 +82,6 @@ Kinect::Kinect(const KinectParams& params, const nav::CameraMount& mount, std::u
       random_(deriveStreamKey(seed, "kinect")) {
   params_.validate();
   mount_.validate();
-  if (params_.contrast_softness == std::floor(params_.contrast_softness) &&
-      params_.contrast_softness <= 16.0) {
-    integer_softness_ = static_cast<int>(params_.contrast_softness);
-  }
   const auto pixels = static_cast<std::size_t>(intrinsics_.width) * intrinsics_.height;
   directions_camera_.resize(pixels);
   for (int v = 0; v < intrinsics_.height; ++v) {
@@ -108,25 +98,34 @@ Kinect::Kinect(const KinectParams& params, const nav::CameraMount& mount, std::u
   cos_incidence_.resize(pixels);
   sunlit_.resize(pixels);
   shadowed_.resize(pixels);
+  reflectance_.resize(pixels);
+  background_.resize(pixels);
+  lateral_sigma_px_.resize(pixels);
+  source_keep_.resize(pixels);
+  source_noise_sigma_m_.resize(pixels);
   scratch_.resize(static_cast<std::size_t>(params_.threads));
   const double lateral_scale = intrinsics_.fx_px / 571.26;  // the lateral noise was measured at VGA
   const double grazing_start = params_.grazing_start_deg * kDegToRad;
-  angle_table_.resize(kAngleTableSize);
+  angle_lateral_sigma_px_.resize(kAngleTableSize);
+  angle_grazing_keep_.resize(kAngleTableSize);
+  angle_axial_factor_.resize(kAngleTableSize);
   for (int k = 0; k < kAngleTableSize; ++k) {
     const double theta = std::acos(static_cast<double>(k) / (kAngleTableSize - 1));
     const double t = std::min(theta, kMaxModelAngleRad);
     const double t_ratio = t / (std::numbers::pi / 2 - t);
-    AngleTerms& a = angle_table_[static_cast<std::size_t>(k)];
-    a.theta_rad = static_cast<float>(theta);
-    a.lateral_sigma_px =
-        static_cast<float>(lateral_scale * (params_.lateral_sigma_vga_px + 0.035 * t_ratio));
-    a.grazing_keep =
-        theta <= grazing_start
+    const auto at = static_cast<std::size_t>(k);
+    // A switched-off fault is a neutral table (see SourceTermConstants).
+    angle_lateral_sigma_px_[at] =
+        params_.faults.lateral_noise
+            ? static_cast<float>(lateral_scale * (params_.lateral_sigma_vga_px + 0.035 * t_ratio))
+            : 0.0f;
+    angle_grazing_keep_[at] =
+        !params_.faults.grazing_dropout || theta <= grazing_start
             ? 1.0f
             : static_cast<float>(
                   1.0 - std::pow((theta - grazing_start) / (std::numbers::pi / 2 - grazing_start),
                                  params_.grazing_exponent));
-    a.axial_angle_factor = static_cast<float>(t_ratio * t_ratio);
+    angle_axial_factor_[at] = static_cast<float>(t_ratio * t_ratio);
   }
   band_stats_.resize(static_cast<std::size_t>(params_.threads));
 }
@@ -173,8 +172,8 @@ void Kinect::prepareSunBlinding() {
   }
 }
 
-void Kinect::castAndPrepareRows(RayCaster& caster, int row_begin, int row_end,
-                                BandScratch& scratch) {
+void Kinect::castAndPrepareRows(RayCaster& caster, int row_begin, int row_end, BandScratch& scratch,
+                                KinectFrameStats& stats) {
   const int w = intrinsics_.width;
   const std::size_t begin = static_cast<std::size_t>(row_begin) * w;
   const std::size_t end = static_cast<std::size_t>(row_end) * w;
@@ -185,12 +184,18 @@ void Kinect::castAndPrepareRows(RayCaster& caster, int row_begin, int row_end,
 
   const Lighting& light = environment_.lighting;
   const bool sun = params_.faults.light && light.sun && light.sun_irradiance_w_m2 > 0.0;
+  const auto ambient = static_cast<float>(light.ambient_irradiance_w_m2);
+  const auto reflectance_count = static_cast<std::int32_t>(environment_.reflectance.size());
   scratch.segments.clear();
   scratch.pixel.clear();
   for (std::size_t i = begin; i < end; ++i) {
     const RayHit& hit = hits_[i];
     sunlit_[i] = 0;
     shadowed_[i] = 0;
+    background_[i] = ambient;
+    reflectance_[i] = hit.surface_id >= 0 && hit.surface_id < reflectance_count
+                          ? environment_.reflectance[static_cast<std::size_t>(hit.surface_id)]
+                          : 0.5f;
     if (!hit.hit()) {
       true_depth_[i] = kNaN;
       cos_incidence_[i] = 0.0f;
@@ -213,166 +218,122 @@ void Kinect::castAndPrepareRows(RayCaster& caster, int row_begin, int row_end,
   }
   if (!scratch.segments.empty()) {
     caster.occluded(scratch.segments, scratch.blocked);
+    const Eigen::Vector3f sun_direction = sun_direction_world_.cast<float>();
+    const auto sun_irradiance = static_cast<float>(light.sun_irradiance_w_m2);
     for (std::size_t k = 0; k < scratch.segments.size(); ++k) {
-      if (scratch.blocked[k] == 0) sunlit_[static_cast<std::size_t>(scratch.pixel[k])] = 1;
+      if (scratch.blocked[k] != 0) continue;
+      const auto i = static_cast<std::size_t>(scratch.pixel[k]);
+      sunlit_[i] = 1;
+      ++stats.sunlit;
+      const RayHit& hit = hits_[i];
+      const float facing = hit.normal[0] * sun_direction.x() + hit.normal[1] * sun_direction.y() +
+                           hit.normal[2] * sun_direction.z();
+      background_[i] = ambient + sun_irradiance * std::max(0.0f, facing);
     }
   }
 
   // Projector shadows along each row, the projector's epipolar line: sweeping away from the
   // projector, a point whose projector column falls behind one already passed is hidden from it.
   if (!params_.faults.projector_shadows) return;
-  const double fb = intrinsics_.fx_px * params_.projector_offset_x_m;
+  const auto fb = static_cast<float>(intrinsics_.fx_px * params_.projector_offset_x_m);
   const bool projector_right = params_.projector_offset_x_m > 0.0;
+  constexpr float kInfinity = std::numeric_limits<float>::infinity();
+  constexpr float kTolerancePx = 1e-3f;
+  std::vector<float>& column = scratch.projector_column;
+  column.resize(static_cast<std::size_t>(w));
   for (int v = row_begin; v < row_end; ++v) {
     const std::size_t row = static_cast<std::size_t>(v) * w;
-    double extreme = projector_right ? std::numeric_limits<double>::infinity()
-                                     : -std::numeric_limits<double>::infinity();
+    // Where the projector sees each pixel's point, in the camera's columns (NaN: no surface).
+    for (int u = 0; u < w; ++u) column[u] = static_cast<float>(u) - fb / true_depth_[row + u];
+    float extreme = projector_right ? kInfinity : -kInfinity;
     for (int k = 0; k < w; ++k) {
       const int u = projector_right ? w - 1 - k : k;
-      const float z = true_depth_[row + u];
-      if (!std::isfinite(z)) continue;
-      const double projector_column = u - fb / z;
-      constexpr double kTolerancePx = 1e-3;
-      if (projector_right ? projector_column > extreme + kTolerancePx
-                          : projector_column < extreme - kTolerancePx) {
+      const float c = column[u];
+      if (std::isnan(c)) continue;
+      if (projector_right ? c > extreme + kTolerancePx : c < extreme - kTolerancePx) {
         shadowed_[row + u] = 1;
       } else {
-        extreme = projector_right ? std::min(extreme, projector_column)
-                                  : std::max(extreme, projector_column);
+        extreme = projector_right ? std::min(extreme, c) : std::max(extreme, c);
       }
     }
   }
 }
 
-float Kinect::contrastPower(float x) const {
-  // The default softness is a whole number: square and multiply instead of calling pow per pixel.
-  if (integer_softness_ > 0) {
-    float result = 1.0f, base = x;
-    for (int k = integer_softness_; k > 0; k >>= 1) {
-      if (k & 1) result *= base;
-      base *= base;
+void Kinect::prepareSourceTermsForRows(int row_begin, int row_end) {
+  const KinectFaults& f = params_.faults;
+  SourceTermImages images;
+  images.width = intrinsics_.width;
+  images.height = intrinsics_.height;
+  images.true_depth_m = true_depth_.data();
+  images.cos_incidence = cos_incidence_.data();
+  images.reflectance = reflectance_.data();
+  images.background_w_m2 = background_.data();
+  images.shadowed = shadowed_.data();
+  images.lateral_sigma_px = lateral_sigma_px_.data();
+  images.keep_probability = source_keep_.data();
+  images.noise_sigma_m = source_noise_sigma_m_.data();
+  AngleTables angles;
+  angles.lateral_sigma_px = angle_lateral_sigma_px_.data();
+  angles.grazing_keep = angle_grazing_keep_.data();
+  angles.axial_angle_factor = angle_axial_factor_.data();
+  angles.size = kAngleTableSize;
+  constexpr float kNoCap = std::numeric_limits<float>::infinity();
+  SourceTermConstants constants;
+  constants.contrast_keep_floor = f.light ? 0.0f : 1.0f;
+  constants.contrast_noise_cap = f.light ? kNoCap : 1.0f;
+  constants.axial_sigma_cap = f.axial_noise ? kNoCap : 0.0f;
+  constants.edge_jump_fraction = static_cast<float>(params_.edge_jump_fraction);
+  constants.edge_keep =
+      f.edge_dropout ? static_cast<float>(1.0 - params_.edge_dropout_probability) : 1.0f;
+  constants.projector_over_threshold =
+      static_cast<float>(params_.projector_irradiance_at_1m_w_m2 / params_.contrast_threshold);
+  constants.sensor_floor_w_m2 = static_cast<float>(params_.sensor_floor_irradiance_w_m2);
+  constants.contrast_softness = params_.contrast_softness;
+  sourceTermsForRows(images, angles, constants, row_begin, row_end);
+
+  if (!sun_blinding_) return;
+  // The sun seen through a window blinds the image around it.
+  const auto cos_blind = static_cast<float>(std::cos(params_.sun_blind_radius_deg * kDegToRad));
+  const auto blind_radius = static_cast<float>(params_.sun_blind_radius_deg * kDegToRad);
+  const std::size_t begin = static_cast<std::size_t>(row_begin) * intrinsics_.width;
+  const std::size_t end = static_cast<std::size_t>(row_end) * intrinsics_.width;
+  for (std::size_t i = begin; i < end; ++i) {
+    const float c = directions_camera_[i].dot(sun_direction_camera_);
+    if (c > cos_blind && source_keep_[i] > 0.0f) {
+      const float fraction = std::acos(std::min(1.0f, c)) / blind_radius;
+      source_keep_[i] *= fraction * fraction;
     }
-    return result;
   }
-  return std::pow(x, static_cast<float>(params_.contrast_softness));
 }
 
 void Kinect::applyFaultsToRows(std::uint64_t frame_index, int row_begin, int row_end,
                                nav::DepthFrame& out, KinectFrameStats& stats) const {
   const KinectFaults& f = params_.faults;
-  const int w = intrinsics_.width;
-  const int h = intrinsics_.height;
-  const Lighting& light = environment_.lighting;
-  const auto cos_blind = static_cast<float>(std::cos(params_.sun_blind_radius_deg * kDegToRad));
-  const auto blind_radius = static_cast<float>(params_.sun_blind_radius_deg * kDegToRad);
-  const auto fb_quant =
+  FaultImages images;
+  images.width = intrinsics_.width;
+  images.height = intrinsics_.height;
+  images.true_depth_m = true_depth_.data();
+  images.lateral_sigma_px = lateral_sigma_px_.data();
+  images.keep_probability = source_keep_.data();
+  images.noise_sigma_m = source_noise_sigma_m_.data();
+  images.depth_m = out.depth_m.data();
+  FaultConstants constants;
+  constants.frame_key = random_.frameKey(frame_index);
+  constants.disparity_quantisation = f.disparity_quantisation;
+  constants.range_limits = f.range_limits;
+  constants.disparity_focal_times_baseline =
       static_cast<float>(params_.disparity_focal_px * std::abs(params_.projector_offset_x_m));
-  const auto step = static_cast<float>(params_.disparity_step_px);
-  const auto inv_step = 1.0f / step;
-  const auto min_depth = static_cast<float>(params_.min_depth_m);
-  const auto max_depth = static_cast<float>(params_.max_depth_m);
-  const auto edge_jump = static_cast<float>(params_.edge_jump_fraction);
-  const auto edge_keep = static_cast<float>(1.0 - params_.edge_dropout_probability);
-  const auto projector =
-      static_cast<float>(params_.projector_irradiance_at_1m_w_m2 / params_.contrast_threshold);
-  const auto sensor_floor = static_cast<float>(params_.sensor_floor_irradiance_w_m2);
-  const auto ambient = static_cast<float>(light.ambient_irradiance_w_m2);
-  const auto sun_irradiance = static_cast<float>(light.sun_irradiance_w_m2);
-  const Eigen::Vector3f sun = sun_direction_world_.cast<float>();
-  const auto reflectance_count = static_cast<std::int32_t>(environment_.reflectance.size());
-  const std::uint64_t frame_key = random_.frameKey(frame_index);
-
-  for (int v = row_begin; v < row_end; ++v) {
-    for (int u = 0; u < w; ++u) {
-      const std::size_t i = static_cast<std::size_t>(v) * w + u;
-      ++stats.pixels;
-      const std::uint64_t bits = PixelRandom::bits(frame_key, i);
-      // Lateral noise: the pixel reports the surface a little beside its nominal ray.
-      std::size_t src = i;
-      int su = u, sv = v;
-      if (f.lateral_noise && std::isfinite(true_depth_[i])) {
-        const float sigma_px = angleTerms(cos_incidence_[i]).lateral_sigma_px;
-        const float du = sigma_px * PixelRandom::gaussian(static_cast<std::uint16_t>(bits));
-        const float dv = sigma_px * PixelRandom::gaussian(static_cast<std::uint16_t>(bits >> 16));
-        su = std::clamp(u + roundToInt(du), 0, w - 1);
-        sv = std::clamp(v + roundToInt(dv), 0, h - 1);
-        src = static_cast<std::size_t>(sv) * w + su;
-      }
-      const float z_true = true_depth_[src];
-      if (!std::isfinite(z_true)) {
-        out.depth_m[i] = kNaN;
-        ++stats.no_surface;
-        continue;
-      }
-      if (sunlit_[src] != 0) ++stats.sunlit;
-      if (f.projector_shadows && shadowed_[src] != 0) {
-        out.depth_m[i] = kNaN;
-        ++stats.projector_shadow;
-        continue;
-      }
-      const float cos_theta = cos_incidence_[src];
-      const AngleTerms& angle = angleTerms(cos_theta);
-      float keep = f.grazing_dropout ? angle.grazing_keep : 1.0f;
-      if (f.edge_dropout) {
-        const float jump = edge_jump * z_true;
-        auto differs = [&](int nu, int nv) {
-          const float zn = true_depth_[static_cast<std::size_t>(nv) * w + nu];
-          return !(std::abs(zn - z_true) <= jump);  // a neighbour without depth is an edge too
-        };
-        const bool edge = (su > 0 && differs(su - 1, sv)) || (su + 1 < w && differs(su + 1, sv)) ||
-                          (sv > 0 && differs(su, sv - 1)) || (sv + 1 < h && differs(su, sv + 1));
-        if (edge) keep *= edge_keep;
-      }
-      float noise_scale = 1.0f;
-      if (f.light) {
-        const std::int32_t surface = hits_[src].surface_id;
-        const float rho = surface < reflectance_count
-                              ? environment_.reflectance[static_cast<std::size_t>(surface)]
-                              : 0.5f;
-        float background = ambient;
-        if (sunlit_[src] != 0) {
-          const RayHit& hit = hits_[src];
-          const float facing =
-              hit.normal[0] * sun.x() + hit.normal[1] * sun.y() + hit.normal[2] * sun.z();
-          background += sun_irradiance * std::max(0.0f, facing);
-        }
-        // Pattern-to-background ratio in units of the threshold: half the pixels are lost at 1.
-        const float x =
-            projector * rho * cos_theta / (z_true * z_true * (rho * background + sensor_floor));
-        const float xk = contrastPower(x);
-        keep *= xk / (1.0f + xk);
-        noise_scale = std::sqrt(1.0f + 1.0f / (x * x));
-        if (sun_blinding_) {
-          const float c = directions_camera_[src].dot(sun_direction_camera_);
-          if (c > cos_blind) {
-            const float fraction = std::acos(std::min(1.0f, c)) / blind_radius;
-            keep *= fraction * fraction;
-          }
-        }
-      }
-      if (PixelRandom::uniform(static_cast<std::uint16_t>(bits >> 48)) >= keep) {
-        out.depth_m[i] = kNaN;
-        ++stats.dropped;
-        continue;
-      }
-      float z = z_true;
-      if (f.axial_noise) {
-        const float sigma = nguyenAxialSigma(z_true, angle.axial_angle_factor);
-        z += noise_scale * sigma * PixelRandom::gaussian(static_cast<std::uint16_t>(bits >> 32));
-      }
-      if (f.disparity_quantisation && z > 0.0f) {
-        const float quantised = static_cast<float>(roundToInt(fb_quant / z * inv_step)) * step;
-        z = quantised > 0.0f ? fb_quant / quantised : std::numeric_limits<float>::infinity();
-      }
-      if (f.range_limits && !(z >= min_depth && z <= max_depth)) {
-        out.depth_m[i] = kNaN;
-        ++stats.out_of_range;
-        continue;
-      }
-      out.depth_m[i] = z;
-      ++stats.valid;
-    }
-  }
+  constants.disparity_step_px = static_cast<float>(params_.disparity_step_px);
+  constants.min_depth_m = static_cast<float>(params_.min_depth_m);
+  constants.max_depth_m = static_cast<float>(params_.max_depth_m);
+  FaultCounts counts;
+  faultsForRows(images, constants, row_begin, row_end, counts);
+  stats.pixels += static_cast<std::int64_t>(row_end - row_begin) * intrinsics_.width;
+  stats.valid += counts.valid;
+  stats.no_surface += counts.no_surface;
+  stats.projector_shadow += counts.projector_shadow;
+  stats.dropped += counts.dropped;
+  stats.out_of_range += counts.out_of_range;
 }
 
 void Kinect::capture(RayCaster& caster, const Eigen::Isometry3d& T_world_base,
@@ -394,10 +355,14 @@ void Kinect::capture(RayCaster& caster, const Eigen::Isometry3d& T_world_base,
   out.stamp_s = stamp_s;
   out.depth_m.resize(hits_.size());
   forEachBand(params_.threads, intrinsics_.height, [&](int band, int begin, int end) {
-    castAndPrepareRows(caster, begin, end, scratch_[static_cast<std::size_t>(band)]);
+    auto& stats = band_stats_[static_cast<std::size_t>(band)];
+    stats = {};
+    castAndPrepareRows(caster, begin, end, scratch_[static_cast<std::size_t>(band)], stats);
   });
+  // The lateral noise reads the terms of neighbouring pixels, which may lie in another band.
+  forEachBand(params_.threads, intrinsics_.height,
+              [&](int, int begin, int end) { prepareSourceTermsForRows(begin, end); });
   forEachBand(params_.threads, intrinsics_.height, [&](int band, int begin, int end) {
-    band_stats_[static_cast<std::size_t>(band)] = {};
     applyFaultsToRows(frame_index, begin, end, out, band_stats_[static_cast<std::size_t>(band)]);
   });
   stats_ = {};

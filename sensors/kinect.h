@@ -50,7 +50,7 @@ struct KinectParams {
   double sensor_floor_irradiance_w_m2 = 0.002;
   /// Pattern-to-background ratio at which half the pixels lose depth.
   double contrast_threshold = 0.01;
-  double contrast_softness = 4.0;      ///< steepness of that loss (a logistic in log ratio)
+  int contrast_softness = 4;  ///< steepness of that loss (a logistic in log ratio), 1 to 16
   double sun_blind_radius_deg = 12.0;  ///< image area lost around the sun seen through a window
   int threads = 1;  ///< rows split over this many threads; results do not depend on it
   KinectFaults faults;
@@ -116,12 +116,12 @@ class Kinect {
 
  private:
   struct BandScratch;
-  void castAndPrepareRows(RayCaster& caster, int row_begin, int row_end, BandScratch& scratch);
+  void castAndPrepareRows(RayCaster& caster, int row_begin, int row_end, BandScratch& scratch,
+                          KinectFrameStats& stats);
+  void prepareSourceTermsForRows(int row_begin, int row_end);
   void applyFaultsToRows(std::uint64_t frame_index, int row_begin, int row_end,
                          nav::DepthFrame& out, KinectFrameStats& stats) const;
   void prepareSunBlinding();
-  [[nodiscard]] float contrastPower(float x) const;
-  int integer_softness_ = 0;
 
   KinectParams params_;
   nav::CameraMount mount_;
@@ -139,27 +139,26 @@ class Kinect {
   std::vector<float> cos_incidence_;
   std::vector<std::uint8_t> sunlit_;
   std::vector<std::uint8_t> shadowed_;
+  std::vector<float> reflectance_;  // in-band reflectance of the surface hit
+  std::vector<float> background_;   // ambient plus direct sun on the surface point, W/m^2
+  // What each pixel's surface point gives whichever pixel reports it (lateral noise moves pixels
+  // onto their neighbours' points): computed once per point, then gathered.
+  std::vector<float> lateral_sigma_px_;
+  std::vector<float> source_keep_;  // probability of keeping its depth; negative: in shadow
+  std::vector<float> source_noise_sigma_m_;  // axial sigma, raised where the contrast is low
   // Sun-visibility queries of one band of rows.
   struct BandScratch {
     std::vector<Segment> segments;
     std::vector<std::uint8_t> blocked;
     std::vector<std::int32_t> pixel;
+    std::vector<float> projector_column;  // one row's projector columns
   };
   std::vector<BandScratch> scratch_;
-  // Functions of the incidence angle, tabulated over its cosine (acos and pow per pixel cost more
-  // than the ray casting).
-  struct AngleTerms {
-    float theta_rad;
-    float lateral_sigma_px;
-    float grazing_keep;
-    float axial_angle_factor;  // theta^2 / (pi/2 - theta)^2, capped at the model's range
-  };
+  // Functions of the incidence angle, tabulated over its cosine (see AngleTables).
   static constexpr int kAngleTableSize = 2048;
-  std::vector<AngleTerms> angle_table_;
-  [[nodiscard]] const AngleTerms& angleTerms(float cos_incidence) const {
-    const int index = static_cast<int>(cos_incidence * (kAngleTableSize - 1) + 0.5f);
-    return angle_table_[static_cast<std::size_t>(std::clamp(index, 0, kAngleTableSize - 1))];
-  }
+  std::vector<float> angle_lateral_sigma_px_;
+  std::vector<float> angle_grazing_keep_;
+  std::vector<float> angle_axial_factor_;
   std::vector<KinectFrameStats> band_stats_;
   bool sun_blinding_ = false;
   Eigen::Vector3f sun_direction_camera_ = Eigen::Vector3f::UnitZ();

@@ -22,10 +22,11 @@ double inverseNormalCdf(double p) {
 }
 
 struct QuantileTable {
-  std::array<float, 65536> value{};
+  std::array<float, PixelRandom::kGaussianLevels> value{};
   QuantileTable() {
     for (std::size_t i = 0; i < value.size(); ++i) {
-      value[i] = static_cast<float>(inverseNormalCdf((static_cast<double>(i) + 0.5) / 65536.0));
+      value[i] = static_cast<float>(
+          inverseNormalCdf((static_cast<double>(i) + 0.5) / PixelRandom::kGaussianLevels));
     }
   }
 };

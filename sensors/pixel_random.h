@@ -27,16 +27,24 @@ class PixelRandom {
     return mix(frame_key + pixel * 0x9e3779b97f4a7c15ULL);
   }
 
-  /// A standard normal sample from 16 random bits (inverse-CDF table of 65536 quantiles).
-  static float gaussian(std::uint16_t bits16) { return gaussianQuantiles()[bits16]; }
+  /// Quantiles of the standard normal at (k + 0.5) / 4096: a 16 KB table that stays in the L1
+  /// cache (the 65536-entry table it replaces missed it on most draws). Its samples are truncated
+  /// at 3.7 sigma, which takes 0.2 % off the standard deviation.
+  static constexpr int kGaussianLevels = 4096;
+  /// The table of kGaussianLevels quantiles, built when the library loads.
+  static const float* gaussianQuantiles();
+  /// The table index of a normal sample drawn from the low 16 of `bits` (their top 12).
+  static std::uint32_t gaussianIndex(std::uint64_t bits) {
+    return (static_cast<std::uint32_t>(bits) & 0xFFFFu) >> 4;
+  }
+  /// A standard normal sample from 16 random bits.
+  static float gaussian(std::uint16_t bits16) { return gaussianQuantiles()[gaussianIndex(bits16)]; }
   /// A uniform sample in [0, 1) from 16 random bits.
   static float uniform(std::uint16_t bits16) {
     return (static_cast<float>(bits16) + 0.5f) / 65536.0f;
   }
 
  private:
-  // The 65536 quantiles, computed once when the library loads.
-  static const float* gaussianQuantiles();
   std::uint64_t key_;
 };
 

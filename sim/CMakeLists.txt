@@ -51,3 +51,6 @@ target_link_libraries(corridor_sim
           nlohmann_json::nlohmann_json corridor_warnings)
 # Snapshots build on the simulator, never the other way round.
 add_subdirectory(render)
+# The normals of a packet's hits are computed for all its lanes at once: no errno on sqrt, so
+# that the loop vectorises (the values are the same).
+set_source_files_properties(embree_ray_caster.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")

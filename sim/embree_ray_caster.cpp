@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -157,12 +158,15 @@ void EmbreeRayCaster::castRows(const Eigen::Vector3f& origin,
     packet.ray.id[k] = static_cast<unsigned>(k);
     packet.ray.flags[k] = 0;
   }
+  alignas(64) float scale[16];
+  std::memset(&packet.hit, 0, sizeof(packet.hit));  // lanes that miss keep defined normals
   for (int v0 = row_begin; v0 < row_end; v0 += kTile) {
     for (int u0 = 0; u0 < width; u0 += kTile) {
+      const bool full_tile = u0 + kTile <= width && v0 + kTile <= row_end;
       for (int k = 0; k < 16; ++k) {
         const int u = u0 + k % kTile;
         const int v = v0 + k / kTile;
-        const bool inside = u < width && v < row_end;
+        const bool inside = full_tile || (u < width && v < row_end);
         valid[k] = inside ? -1 : 0;
         pixel[k] = inside ? v * width + u : -1;
         const Eigen::Vector3f& d = directions[static_cast<std::size_t>(inside ? pixel[k] : 0)];
@@ -175,6 +179,13 @@ void EmbreeRayCaster::castRows(const Eigen::Vector3f& origin,
         packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
       }
       rtcIntersect16(valid, impl_->scene, &context, &packet);
+      // Unit normals facing back along the rays, for all lanes at once (the packet is SoA).
+      for (int k = 0; k < 16; ++k) {
+        const float nx = packet.hit.Ng_x[k], ny = packet.hit.Ng_y[k], nz = packet.hit.Ng_z[k];
+        const float facing =
+            nx * packet.ray.dir_x[k] + ny * packet.ray.dir_y[k] + nz * packet.ray.dir_z[k];
+        scale[k] = (facing > 0.0f ? -1.0f : 1.0f) / std::sqrt(nx * nx + ny * ny + nz * nz);
+      }
       for (int k = 0; k < 16; ++k) {
         if (pixel[k] < 0) continue;
         sensors::RayHit& out = hits[static_cast<std::size_t>(pixel[k])];
@@ -182,15 +193,10 @@ void EmbreeRayCaster::castRows(const Eigen::Vector3f& origin,
           out = sensors::RayHit{};
           continue;
         }
-        float nx = packet.hit.Ng_x[k], ny = packet.hit.Ng_y[k], nz = packet.hit.Ng_z[k];
-        const Eigen::Vector3f& d = directions[static_cast<std::size_t>(pixel[k])];
-        // Unit normal facing back along the ray.
-        const float scale = (nx * d.x() + ny * d.y() + nz * d.z() > 0.0f ? -1.0f : 1.0f) /
-                            std::sqrt(nx * nx + ny * ny + nz * nz);
         out.distance_m = packet.ray.tfar[k];
-        out.normal[0] = nx * scale;
-        out.normal[1] = ny * scale;
-        out.normal[2] = nz * scale;
+        out.normal[0] = packet.hit.Ng_x[k] * scale[k];
+        out.normal[1] = packet.hit.Ng_y[k] * scale[k];
+        out.normal[2] = packet.hit.Ng_z[k] * scale[k];
         out.surface_id = impl_->bodyOf(packet.hit.geomID[k], packet.hit.primID[k]);
       }
     }

@@ -18,7 +18,7 @@ const std::string kSourceDir = CORRIDOR_SOURCE_DIR;
 enum class Caster { kEmbree, kBullet };
 
 void BM_KinectFrame(benchmark::State& state, Caster which,
-                    corridor::sensors::KinectResolution resolution, int threads) {
+                    corridor::sensors::KinectResolution resolution, int threads, bool faults) {
   using namespace corridor;
   sim::World world(sim::loadWorldSpec(kSourceDir + "/worlds/paper_corridor.yaml"));
   const auto robot = sim::loadRobotSpec(kSourceDir + "/worlds/robots/pioneer2at.yaml");
@@ -31,6 +31,8 @@ void BM_KinectFrame(benchmark::State& state, Caster which,
   sensors::KinectParams params;
   params.resolution = resolution;
   params.threads = threads;
+  if (!faults)
+    params.faults = sensors::KinectFaults{false, false, false, false, false, false, false, false};
   sensors::Kinect kinect(params, robot.kinect, 1);
   kinect.setEnvironment(sim::makeKinectEnvironment(
       world, sim::loadLighting(kSourceDir + "/scenarios/lighting/daylight.yaml")));
@@ -46,13 +48,17 @@ void BM_KinectFrame(benchmark::State& state, Caster which,
 }
 
 using corridor::sensors::KinectResolution;
-BENCHMARK_CAPTURE(BM_KinectFrame, embree / vga, Caster::kEmbree, KinectResolution::kVga, 1)
+BENCHMARK_CAPTURE(BM_KinectFrame, embree / vga, Caster::kEmbree, KinectResolution::kVga, 1, true)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_KinectFrame, embree / qvga, Caster::kEmbree, KinectResolution::kQvga, 1)
+BENCHMARK_CAPTURE(BM_KinectFrame, embree / qvga, Caster::kEmbree, KinectResolution::kQvga, 1, true)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_KinectFrame, embree / vga_mt, Caster::kEmbree, KinectResolution::kVga, 2)
+BENCHMARK_CAPTURE(BM_KinectFrame, embree / vga_mt, Caster::kEmbree, KinectResolution::kVga, 2, true)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_KinectFrame, bullet / vga, Caster::kBullet, KinectResolution::kVga, 1)
+// The same rays with no fault at all: what the ray casting alone costs.
+BENCHMARK_CAPTURE(BM_KinectFrame, embree / vga_no_faults, Caster::kEmbree, KinectResolution::kVga,
+                  1, false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_KinectFrame, bullet / vga, Caster::kBullet, KinectResolution::kVga, 1, true)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -1,0 +1,175 @@
+#include "sensors/kinect_pixel_passes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "sensors/pixel_random.h"
+
+namespace corridor::sensors {
+
+namespace {
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+// Every pixel's arithmetic is unconditional and switched-off faults are neutral values (a product
+// with 1.0f, a sum with 0.0f, a min or max with a bound are exact), so that the loops below have
+// no branches and vectorise. The AVX2 clones run where the CPU has it;
+// both clones do the same IEEE operations (no FMA: the library is built with -ffp-contract=off),
+// so a frame is bit-identical whichever runs.
+#define CORRIDOR_PIXEL_PASS __attribute__((target_clones("avx2", "default")))
+
+// x^n for a whole n in [1, 16] by squaring: the same products as a loop over n's bits.
+inline float powBySquaring(float x, int n) {
+  float result = 1.0f;
+  float base = x;
+  for (int bit = 0; bit < 5; ++bit) {
+    result = ((n >> bit) & 1) != 0 ? result * base : result;
+    base *= base;
+  }
+  return result;
+}
+
+// The arrays of pass 1 as restrict pointers: no output overlaps an input, and saying so is what
+// lets the compiler vectorise (it cannot version a loop with gathers for aliasing).
+struct SourceTermArrays {
+  const float* __restrict true_depth_m;
+  const float* __restrict cos_incidence;
+  const float* __restrict reflectance;
+  const float* __restrict background_w_m2;
+  const std::uint8_t* __restrict shadowed;
+  const float* __restrict angle_lateral_sigma_px;
+  const float* __restrict angle_grazing_keep;
+  const float* __restrict angle_axial_factor;
+  float* __restrict lateral_sigma_px;
+  float* __restrict keep_probability;
+  float* __restrict noise_sigma_m;
+};
+
+// Pass 1 for one pixel whose four neighbours' true depths are given (a missing neighbour is
+// passed as the pixel's own depth, which is never an edge). Loads are unconditional and the
+// conditions bitwise, so that the compiler can turn the whole body into selects.
+inline void sourceTermsOfPixel(SourceTermArrays a, int angle_count, SourceTermConstants c,
+                               std::size_t i, float left, float right, float up, float down) {
+  const float z = a.true_depth_m[i];
+  const bool surface = !std::isnan(z);
+  const float cos_theta = a.cos_incidence[i];
+  const int k = std::min(
+      std::max(static_cast<int>(cos_theta * static_cast<float>(angle_count - 1) + 0.5f), 0),
+      angle_count - 1);
+  const float grazing_keep = a.angle_grazing_keep[k];
+  const float lateral_sigma = a.angle_lateral_sigma_px[k];
+  const float axial_factor = a.angle_axial_factor[k];
+  float keep = grazing_keep;
+  const float jump = c.edge_jump_fraction * z;
+  // A neighbour without depth is an edge too.
+  const bool edge = !(std::abs(left - z) <= jump) | !(std::abs(right - z) <= jump) |
+                    !(std::abs(up - z) <= jump) | !(std::abs(down - z) <= jump);
+  keep *= edge ? c.edge_keep : 1.0f;
+  // Pattern-to-background ratio in units of the threshold: half the pixels are lost at 1.
+  const float rho = a.reflectance[i];
+  const float x = c.projector_over_threshold * rho * cos_theta /
+                  (z * z * (rho * a.background_w_m2[i] + c.sensor_floor_w_m2));
+  const float xk = powBySquaring(x, c.contrast_softness);
+  keep *= std::max(xk / (1.0f + xk), c.contrast_keep_floor);
+  const float noise_scale = std::min(std::sqrt(1.0f + 1.0f / (x * x)), c.contrast_noise_cap);
+  const float sigma = std::min(noise_scale * nguyenAxialSigma(z, axial_factor), c.axial_sigma_cap);
+  keep = a.shadowed[i] != 0 ? -1.0f : keep;
+  a.lateral_sigma_px[i] = surface ? lateral_sigma : 0.0f;
+  a.keep_probability[i] = surface ? keep : 0.0f;
+  a.noise_sigma_m[i] = surface ? sigma : 0.0f;
+}
+
+}  // namespace
+
+CORRIDOR_PIXEL_PASS
+void sourceTermsForRows(const SourceTermImages& in, const AngleTables& angles,
+                        const SourceTermConstants& constants, int row_begin, int row_end) {
+  const SourceTermArrays a{
+      in.true_depth_m,     in.cos_incidence,        in.reflectance,      in.background_w_m2,
+      in.shadowed,         angles.lateral_sigma_px, angles.grazing_keep, angles.axial_angle_factor,
+      in.lateral_sigma_px, in.keep_probability,     in.noise_sigma_m};
+  const SourceTermConstants c = constants;  // a local copy: no store in the loop can alias it
+  const int w = in.width;
+  const int n = angles.size;
+  for (int v = row_begin; v < row_end; ++v) {
+    const std::size_t row = static_cast<std::size_t>(v) * w;
+    // The image border has no neighbour beyond it: the pixel stands in for it.
+    const float* __restrict here = a.true_depth_m + row;
+    const float* __restrict up = v > 0 ? here - w : here;
+    const float* __restrict down = v + 1 < in.height ? here + w : here;
+    if (w == 1) {
+      sourceTermsOfPixel(a, n, c, row, here[0], here[0], up[0], down[0]);
+      continue;
+    }
+    sourceTermsOfPixel(a, n, c, row, here[0], here[1], up[0], down[0]);
+#pragma omp simd
+    for (int u = 1; u < w - 1; ++u) {
+      sourceTermsOfPixel(a, n, c, row + u, here[u - 1], here[u + 1], up[u], down[u]);
+    }
+    sourceTermsOfPixel(a, n, c, row + w - 1, here[w - 2], here[w - 1], up[w - 1], down[w - 1]);
+  }
+}
+
+CORRIDOR_PIXEL_PASS
+void faultsForRows(const FaultImages& images, const FaultConstants& constants, int row_begin,
+                   int row_end, FaultCounts& counts) {
+  const FaultConstants c = constants;  // a local copy: no store in the loop can alias it
+  const float* __restrict true_depth = images.true_depth_m;
+  const float* __restrict lateral_sigma = images.lateral_sigma_px;
+  const float* __restrict keep_probability = images.keep_probability;
+  const float* __restrict noise_sigma = images.noise_sigma_m;
+  float* __restrict depth = images.depth_m;
+  const float* __restrict gaussian = PixelRandom::gaussianQuantiles();
+  const int w = images.width;
+  const int h = images.height;
+  const float fb = c.disparity_focal_times_baseline;
+  const float step = c.disparity_step_px;
+  const float inv_step = 1.0f / step;
+  const float min_depth = c.range_limits ? c.min_depth_m : -std::numeric_limits<float>::infinity();
+  const float max_depth = c.range_limits ? c.max_depth_m : std::numeric_limits<float>::infinity();
+  constexpr float kMaxSteps = 1e9f;  // beyond any real disparity; keeps the int conversion defined
+  for (int v = row_begin; v < row_end; ++v) {
+    const int row = v * w;  // images are far smaller than 2^31 pixels; int indices gather
+    int valid = 0, no_surface = 0, shadow = 0, dropped = 0, out_of_range = 0;
+#pragma omp simd reduction(+ : valid, no_surface, shadow, dropped, out_of_range)
+    for (int u = 0; u < w; ++u) {
+      const int i = row + u;
+      const std::uint64_t bits = PixelRandom::bits(c.frame_key, static_cast<std::uint64_t>(i));
+      // Lateral noise: the pixel reports the surface a little beside its nominal ray.
+      const float lateral = lateral_sigma[i];
+      const float du = lateral * gaussian[PixelRandom::gaussianIndex(bits)];
+      const float dv = lateral * gaussian[PixelRandom::gaussianIndex(bits >> 16)];
+      const int su = std::min(std::max(u + roundToInt(du), 0), w - 1);
+      const int sv = std::min(std::max(v + roundToInt(dv), 0), h - 1);
+      const int src = sv * w + su;
+      const float z_true = true_depth[src];
+      const float keep = keep_probability[src];
+      const bool surface = !std::isnan(z_true);
+      const bool lit = keep >= 0.0f;
+      const bool kept = PixelRandom::uniform(static_cast<std::uint16_t>(bits >> 48)) < keep;
+      float z = z_true + noise_sigma[src] * gaussian[PixelRandom::gaussianIndex(bits >> 32)];
+      float steps = fb / z * inv_step;
+      steps = (steps > 0.0f) & (steps < kMaxSteps) ? steps : 0.0f;
+      const float quantised = static_cast<float>(roundToInt(steps)) * step;
+      const float z_quantised =
+          quantised > 0.0f ? fb / quantised : std::numeric_limits<float>::infinity();
+      z = c.disparity_quantisation & (z > 0.0f) ? z_quantised : z;
+      const bool in_range = (z >= min_depth) & (z <= max_depth);
+      const bool has_depth = surface & lit & kept & in_range;
+      depth[i] = has_depth ? z : kNaN;
+      valid += has_depth;
+      no_surface += !surface;
+      shadow += surface & !lit;
+      dropped += surface & lit & !kept;
+      out_of_range += surface & lit & kept & !in_range;
+    }
+    counts.valid += valid;
+    counts.no_surface += no_surface;
+    counts.projector_shadow += shadow;
+    counts.dropped += dropped;
+    counts.out_of_range += out_of_range;
+  }
+}
+
+}  // namespace corridor::sensors

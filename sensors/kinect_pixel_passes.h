@@ -1,0 +1,109 @@
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+namespace corridor::sensors {
+
+/// Nguyen, Izadi & Lovell 2012: axial sigma at depth z, `angle_factor` = theta^2 / (pi/2 -
+/// theta)^2.
+template <typename Real>
+Real nguyenAxialSigma(Real z_m, Real angle_factor) {
+  const Real offset = z_m - Real(0.4);
+  return Real(0.0012) + Real(0.0019) * offset * offset +
+         Real(0.0001) / std::sqrt(z_m) * angle_factor;
+}
+
+/// The per-pixel arithmetic of the Kinect fault model, as two passes over structure-of-arrays
+/// images (row-major, `width` x `height`), written so that the compiler vectorises them. The
+/// Kinect class owns the arrays and decides what goes in; these passes only compute.
+///
+/// Pass 1, sourceTermsForRows: what each pixel's surface point gives whichever pixel reports it
+/// (the lateral noise moves pixels onto their neighbours' points), computed once per point.
+/// Pass 2, faultsForRows: each output pixel draws its lateral shift, reads the terms of the point
+/// it lands on, and keeps a noisy, quantised depth or loses it for a counted reason.
+
+/// Functions of the incidence angle, tabulated over its cosine (acos and pow per pixel would
+/// cost more than the ray casting): `size` entries at cosines k / (size - 1).
+struct AngleTables {
+  const float* lateral_sigma_px = nullptr;
+  const float* grazing_keep = nullptr;
+  const float* axial_angle_factor = nullptr;  ///< theta^2 / (pi/2 - theta)^2, capped
+  int size = 0;
+};
+
+/// Inputs and outputs of pass 1. Input arrays cover the whole image (the edge test reads the rows
+/// above and below); outputs are written for the rows asked, for every pixel of them.
+struct SourceTermImages {
+  int width = 0;
+  int height = 0;
+  const float* true_depth_m = nullptr;     ///< NaN: no surface
+  const float* cos_incidence = nullptr;    ///< in [0, 1]
+  const float* reflectance = nullptr;      ///< in-band reflectance of the surface hit
+  const float* background_w_m2 = nullptr;  ///< ambient plus direct sun on the surface point
+  const std::uint8_t* shadowed = nullptr;  ///< 1: the projector cannot light the point
+  float* lateral_sigma_px = nullptr;       ///< out: 0 where the pixel has no surface
+  float* keep_probability = nullptr;       ///< out: negative where the projector cannot light it
+  float* noise_sigma_m = nullptr;          ///< out: axial sigma, raised where contrast is low
+};
+
+/// The constants of pass 1, the same for every pixel of a frame. Faults are switched off through
+/// the values, so that no pixel branches on a switch: grazing dropout off is a grazing-keep table
+/// of ones, lateral noise off a lateral-sigma table of zeros, edge dropout off an edge_keep of 1,
+/// projector shadows off a shadow image of zeros, and the two below.
+struct SourceTermConstants {
+  float edge_jump_fraction = 0.04f;
+  float edge_keep = 0.5f;
+  float projector_over_threshold = 75.0f;  ///< projector irradiance at 1 m / contrast threshold
+  float sensor_floor_w_m2 = 0.002f;
+  int contrast_softness = 4;  ///< exponent of the contrast logistic, 1 to 16
+  /// The contrast's keep probability is raised to at least this: 0 with the light fault on, 1 off.
+  float contrast_keep_floor = 0.0f;
+  /// The contrast's noise scale (at least 1) is capped here: infinity with the light fault on, 1
+  /// off.
+  float contrast_noise_cap = 1e30f;
+  /// The axial sigma is capped here: infinity with axial noise on, 0 off.
+  float axial_sigma_cap = 1e30f;
+};
+
+/// Pass 1 for rows [row_begin, row_end).
+void sourceTermsForRows(const SourceTermImages& images, const AngleTables& angles,
+                        const SourceTermConstants& constants, int row_begin, int row_end);
+
+/// Inputs and output of pass 2: the source terms of pass 1 over the whole image, the true depth,
+/// and the frame's output depth (written for the rows asked).
+struct FaultImages {
+  int width = 0;
+  int height = 0;
+  const float* true_depth_m = nullptr;
+  const float* lateral_sigma_px = nullptr;
+  const float* keep_probability = nullptr;
+  const float* noise_sigma_m = nullptr;
+  float* depth_m = nullptr;  ///< out: NaN where the pixel has no depth
+};
+
+/// The constants of pass 2.
+struct FaultConstants {
+  std::uint64_t frame_key = 0;  ///< PixelRandom::frameKey of the frame
+  bool disparity_quantisation = true;
+  bool range_limits = true;
+  float disparity_focal_times_baseline = 43.5f;  ///< f * b in px * m
+  float disparity_step_px = 0.125f;
+  float min_depth_m = 0.5f;
+  float max_depth_m = 4.0f;
+};
+
+/// Pixel counts by the first reason a pixel has no depth, as pass 2 finds them.
+struct FaultCounts {
+  std::int64_t valid = 0;
+  std::int64_t no_surface = 0;
+  std::int64_t projector_shadow = 0;
+  std::int64_t dropped = 0;
+  std::int64_t out_of_range = 0;
+};
+
+/// Pass 2 for rows [row_begin, row_end); adds to `counts`.
+void faultsForRows(const FaultImages& images, const FaultConstants& constants, int row_begin,
+                   int row_end, FaultCounts& counts);
+
+}  // namespace corridor::sensors
