@@ -133,6 +133,8 @@ Kinect::Kinect(const KinectParams& params, const nav::CameraMount& mount, std::u
 void Kinect::setEnvironment(const KinectEnvironment& environment) {
   environment.lighting.validate();
   environment_ = environment;
+  reflectance_by_surface_ = environment_.reflectance;
+  reflectance_by_surface_.push_back(0.5f);  // misses and surfaces without a value
   sun_direction_world_ = environment_.lighting.sunDirection();
 }
 
@@ -186,25 +188,28 @@ void Kinect::castAndPrepareRows(RayCaster& caster, int row_begin, int row_end, B
   const bool sun = params_.faults.light && light.sun && light.sun_irradiance_w_m2 > 0.0;
   const auto ambient = static_cast<float>(light.ambient_irradiance_w_m2);
   const auto reflectance_count = static_cast<std::int32_t>(environment_.reflectance.size());
+  SurfaceTermImages images;
+  images.hits = hits_.data();
+  images.directions_camera = directions_camera_.front().data();
+  images.directions_world = directions_world_.front().data();
+  images.reflectance_by_surface = reflectance_by_surface_.data();
+  images.surface_count = reflectance_count;
+  images.ambient_w_m2 = ambient;
+  images.true_depth_m = true_depth_.data();
+  images.cos_incidence = cos_incidence_.data();
+  images.reflectance = reflectance_.data();
+  images.background_w_m2 = background_.data();
+  images.shadowed = shadowed_.data();
+  images.sunlit = sunlit_.data();
+  surfaceTermsForPixels(images, begin, end);
+
   scratch.segments.clear();
   scratch.pixel.clear();
-  for (std::size_t i = begin; i < end; ++i) {
+  for (std::size_t i = begin; sun && i < end; ++i) {
     const RayHit& hit = hits_[i];
-    sunlit_[i] = 0;
-    shadowed_[i] = 0;
-    background_[i] = ambient;
-    reflectance_[i] = hit.surface_id >= 0 && hit.surface_id < reflectance_count
-                          ? environment_.reflectance[static_cast<std::size_t>(hit.surface_id)]
-                          : 0.5f;
-    if (!hit.hit()) {
-      true_depth_[i] = kNaN;
-      cos_incidence_[i] = 0.0f;
-      continue;
-    }
-    true_depth_[i] = hit.distance_m * directions_camera_[i].z();
+    if (!hit.hit()) continue;
     const Eigen::Vector3f normal(hit.normal[0], hit.normal[1], hit.normal[2]);
-    cos_incidence_[i] = std::clamp(-normal.dot(directions_world_[i]), 0.0f, 1.0f);
-    if (!sun || normal.cast<double>().dot(sun_direction_world_) <= 0.0) continue;
+    if (normal.cast<double>().dot(sun_direction_world_) <= 0.0) continue;
     const Eigen::Vector3f point = origin + hit.distance_m * directions_world_[i];
     const Eigen::Vector3d start = (point + kSurfaceOffsetM * normal).cast<double>();
     for (const auto& window : environment_.windows) {

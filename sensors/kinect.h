@@ -128,6 +128,7 @@ class Kinect {
   nav::CameraIntrinsics intrinsics_;
   PixelRandom random_;
   KinectEnvironment environment_;
+  std::vector<float> reflectance_by_surface_{0.5f};  // environment_'s, then 0.5 for the rest
   Eigen::Vector3d sun_direction_world_ = Eigen::Vector3d::UnitZ();
 
   // Per-frame working state, reused from frame to frame.

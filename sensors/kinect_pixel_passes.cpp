@@ -83,6 +83,36 @@ inline void sourceTermsOfPixel(SourceTermArrays a, int angle_count, SourceTermCo
 }  // namespace
 
 CORRIDOR_PIXEL_PASS
+void surfaceTermsForPixels(const SurfaceTermImages& in, std::size_t begin, std::size_t end) {
+  const RayHit* __restrict hits = in.hits;
+  const float* __restrict camera = in.directions_camera;
+  const float* __restrict world = in.directions_world;
+  const float* __restrict by_surface = in.reflectance_by_surface;
+  float* __restrict true_depth = in.true_depth_m;
+  float* __restrict cos_incidence = in.cos_incidence;
+  float* __restrict reflectance = in.reflectance;
+  float* __restrict background = in.background_w_m2;
+  std::uint8_t* __restrict shadowed = in.shadowed;
+  std::uint8_t* __restrict sunlit = in.sunlit;
+  const int last_surface = in.surface_count - 1;
+  const float ambient = in.ambient_w_m2;
+  // Branch-free, though it does not vectorise: a RayHit mixes floats and an int.
+  for (std::size_t i = begin; i < end; ++i) {
+    const RayHit& hit = hits[i];
+    const bool surface = hit.surface_id >= 0;
+    const bool known = surface & (hit.surface_id <= last_surface);
+    reflectance[i] = by_surface[known ? hit.surface_id : last_surface + 1];
+    const float facing = hit.normal[0] * world[3 * i] + hit.normal[1] * world[3 * i + 1] +
+                         hit.normal[2] * world[3 * i + 2];
+    true_depth[i] = surface ? hit.distance_m * camera[3 * i + 2] : kNaN;
+    cos_incidence[i] = surface ? std::min(std::max(-facing, 0.0f), 1.0f) : 0.0f;
+    background[i] = ambient;
+    shadowed[i] = 0;
+    sunlit[i] = 0;
+  }
+}
+
+CORRIDOR_PIXEL_PASS
 void sourceTermsForRows(const SourceTermImages& in, const AngleTables& angles,
                         const SourceTermConstants& constants, int row_begin, int row_end) {
   const SourceTermArrays a{

@@ -1,7 +1,10 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+
+#include "sensors/ray_caster.h"
 
 namespace corridor::sensors {
 
@@ -18,10 +21,31 @@ Real nguyenAxialSigma(Real z_m, Real angle_factor) {
 /// images (row-major, `width` x `height`), written so that the compiler vectorises them. The
 /// Kinect class owns the arrays and decides what goes in; these passes only compute.
 ///
+/// Pass 0, surfaceTermsForPixels: the caster's hits as depth, incidence and reflectance images.
 /// Pass 1, sourceTermsForRows: what each pixel's surface point gives whichever pixel reports it
 /// (the lateral noise moves pixels onto their neighbours' points), computed once per point.
 /// Pass 2, faultsForRows: each output pixel draws its lateral shift, reads the terms of the point
 /// it lands on, and keeps a noisy, quantised depth or loses it for a counted reason.
+
+/// Inputs and outputs of pass 0, whole images indexed by pixel.
+struct SurfaceTermImages {
+  const RayHit* hits = nullptr;
+  const float* directions_camera = nullptr;  ///< unit rays, x y z per pixel, optical frame
+  const float* directions_world = nullptr;   ///< the same rays in the world frame
+  /// By surface id, surface_count entries, then one more for misses and unknown ids.
+  const float* reflectance_by_surface = nullptr;
+  int surface_count = 0;
+  float ambient_w_m2 = 0.0f;         ///< the background of every pixel before the sun is added
+  float* true_depth_m = nullptr;     ///< out: z along the optical axis, NaN for no surface
+  float* cos_incidence = nullptr;    ///< out: in [0, 1], 0 for no surface
+  float* reflectance = nullptr;      ///< out
+  float* background_w_m2 = nullptr;  ///< out: the ambient irradiance
+  std::uint8_t* shadowed = nullptr;  ///< out: cleared
+  std::uint8_t* sunlit = nullptr;    ///< out: cleared
+};
+
+/// Pass 0 for pixels [begin, end).
+void surfaceTermsForPixels(const SurfaceTermImages& images, std::size_t begin, std::size_t end);
 
 /// Functions of the incidence angle, tabulated over its cosine (acos and pow per pixel would
 /// cost more than the ray casting): `size` entries at cosines k / (size - 1).

@@ -101,38 +101,6 @@ auto loadNamed(const NodeRef& node, Loader&& loader) {
   return loader(spec::namedFile(node));
 }
 
-void readKinect(const NodeRef& node, sensors::KinectParams& k) {
-  MapReader map(node);
-  if (auto r = map.optional("resolution")) {
-    k.resolution = r->asChoice({"vga", "qvga"}) == "vga" ? sensors::KinectResolution::kVga
-                                                         : sensors::KinectResolution::kQvga;
-  }
-  if (auto faults = map.optional("faults")) {
-    MapReader f(*faults);
-    readFields<sensors::KinectFaults>(
-        f, k.faults,
-        {{"disparity_quantisation", &sensors::KinectFaults::disparity_quantisation},
-         {"axial_noise", &sensors::KinectFaults::axial_noise},
-         {"lateral_noise", &sensors::KinectFaults::lateral_noise},
-         {"range_limits", &sensors::KinectFaults::range_limits},
-         {"grazing_dropout", &sensors::KinectFaults::grazing_dropout},
-         {"edge_dropout", &sensors::KinectFaults::edge_dropout},
-         {"projector_shadows", &sensors::KinectFaults::projector_shadows},
-         {"light", &sensors::KinectFaults::light}});
-  }
-  using P = sensors::KinectParams;
-  readFields<P>(map, k,
-                {{"rate_hz", &P::rate_hz, {1.0, 120.0}},
-                 {"threads", &P::threads, {1.0, 64.0}},
-                 {"min_depth_m", &P::min_depth_m, kPositive},
-                 {"max_depth_m", &P::max_depth_m, kPositive}});
-  try {
-    k.validate();
-  } catch (const std::invalid_argument& e) {
-    node.fail(e.what());
-  }
-}
-
 void readNavigation(const NodeRef& node, nav::NavigatorParams& n) {
   MapReader map(node);
   if (auto fw = map.optional("follow_wall")) {
@@ -285,7 +253,7 @@ ScenarioSpec readScenario(const NodeRef& root) {
   // robot's own limits, unless the scenario lowers them.
   s.navigation.velocity.max_linear_mps = s.robot.limits.max_speed_mps;
   s.navigation.velocity.max_angular_radps = s.robot.limits.max_turn_rate_radps;
-  if (auto kinect = map.optional("kinect")) readKinect(*kinect, s.kinect);
+  if (auto kinect = map.optional("kinect")) spec::readKinectOverrides(*kinect, s.kinect);
   if (auto navigation = map.optional("navigation")) {
     spec::readNavigationOverrides(*navigation, s);
   } else {
@@ -356,6 +324,38 @@ void readLightingOverrides(const NodeRef& node, sensors::Lighting& light) {
   light.sun_irradiance_w_m2 =
       map.numberOr("sun_irradiance_w_m2", light.sun_irradiance_w_m2, kNonNegative);
   map.rejectUnknownKeys();
+}
+
+void readKinectOverrides(const NodeRef& node, sensors::KinectParams& k) {
+  MapReader map(node);
+  if (auto r = map.optional("resolution")) {
+    k.resolution = r->asChoice({"vga", "qvga"}) == "vga" ? sensors::KinectResolution::kVga
+                                                         : sensors::KinectResolution::kQvga;
+  }
+  if (auto faults = map.optional("faults")) {
+    MapReader f(*faults);
+    readFields<sensors::KinectFaults>(
+        f, k.faults,
+        {{"disparity_quantisation", &sensors::KinectFaults::disparity_quantisation},
+         {"axial_noise", &sensors::KinectFaults::axial_noise},
+         {"lateral_noise", &sensors::KinectFaults::lateral_noise},
+         {"range_limits", &sensors::KinectFaults::range_limits},
+         {"grazing_dropout", &sensors::KinectFaults::grazing_dropout},
+         {"edge_dropout", &sensors::KinectFaults::edge_dropout},
+         {"projector_shadows", &sensors::KinectFaults::projector_shadows},
+         {"light", &sensors::KinectFaults::light}});
+  }
+  using P = sensors::KinectParams;
+  readFields<P>(map, k,
+                {{"rate_hz", &P::rate_hz, {1.0, 120.0}},
+                 {"threads", &P::threads, {1.0, 64.0}},
+                 {"min_depth_m", &P::min_depth_m, kPositive},
+                 {"max_depth_m", &P::max_depth_m, kPositive}});
+  try {
+    k.validate();
+  } catch (const std::invalid_argument& e) {
+    node.fail(e.what());
+  }
 }
 
 void readNavigationOverrides(const NodeRef& node, ScenarioSpec& scenario) {

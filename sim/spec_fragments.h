@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "sensors/kinect.h"
 #include "sensors/lighting.h"
 #include "sim/scenario_spec.h"
 #include "sim/yaml_reader.h"
@@ -18,6 +19,10 @@ void readLightingOverrides(const yaml::NodeRef& node, sensors::Lighting& light);
 /// Applies a `navigation` mapping (the scenario file's keys) to `scenario.navigation`, then checks
 /// that the result suits the scenario's robot (speed limit) and corridor (room for the wall gap).
 void readNavigationOverrides(const yaml::NodeRef& node, ScenarioSpec& scenario);
+
+/// Applies a `kinect` mapping (resolution, rate_hz, threads, range limits, fault switches) and
+/// checks the result.
+void readKinectOverrides(const yaml::NodeRef& node, sensors::KinectParams& kinect);
 
 /// Reads `[min, max]` in degrees (min <= max, each within `bounds_deg`) as radians.
 UniformRange readDegreeRange(const yaml::NodeRef& node, yaml::Bounds bounds_deg);

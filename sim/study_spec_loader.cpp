@@ -76,7 +76,9 @@ StudySpec readStudy(const NodeRef& root) {
           "no other letters)");
     }
   }
-  const ScenarioSpec base = loadScenarioSpec(spec::namedFile(map.required("scenario")));
+  ScenarioSpec base = loadScenarioSpec(spec::namedFile(map.required("scenario")));
+  // The Kinect's settings for every condition, e.g. the same study at VGA.
+  if (auto kinect = map.optional("kinect")) spec::readKinectOverrides(*kinect, base.kinect);
   s.trials = map.required("trials").asInteger(1, 1000000);
   if (auto seed = map.optional("seed"))
     s.seed = static_cast<std::uint64_t>(seed->asInteger(0, 2147483647));

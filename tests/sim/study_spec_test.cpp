@@ -43,6 +43,23 @@ TEST(StudySpec, TableOneIsNoSweep) {
   for (const auto& c : s.conditions) EXPECT_FALSE(c.sweep_value.has_value()) << c.name;
 }
 
+TEST(StudySpec, TableOneAtVgaDiffersFromTableOneOnlyInTheKinectResolution) {
+  const StudySpec qvga = loadStudySpec(kScenarios + "table1.yaml");
+  const StudySpec vga = loadStudySpec(kScenarios + "table1_vga.yaml");
+  ASSERT_EQ(vga.conditions.size(), qvga.conditions.size());
+  EXPECT_EQ(vga.seed, qvga.seed);
+  EXPECT_EQ(vga.trials, qvga.trials);
+  for (std::size_t k = 0; k < vga.conditions.size(); ++k) {
+    const ScenarioSpec& a = qvga.conditions[k].scenario;
+    const ScenarioSpec& b = vga.conditions[k].scenario;
+    EXPECT_EQ(a.kinect.resolution, sensors::KinectResolution::kQvga);
+    EXPECT_EQ(b.kinect.resolution, sensors::KinectResolution::kVga);
+    EXPECT_EQ(b.kinect.rate_hz, a.kinect.rate_hz);
+    EXPECT_EQ(b.lighting_name, a.lighting_name);
+    EXPECT_EQ(b.lighting.sun_irradiance_w_m2, a.lighting.sun_irradiance_w_m2);
+  }
+}
+
 class BadStudy : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -94,6 +111,13 @@ TEST_F(BadStudy, ConditionNavigationIsCheckedAsTheScenariosIs) {
               "conditions[0].navigation.velocity.max_speed", "unknown key");
   expectError(kHead + "conditions:\n  - name: a\n    navigation: {nd: {sectors: 2}}\n", 6,
               "conditions[0].navigation.nd.sectors", "must lie in [8, 3600]");
+}
+
+TEST_F(BadStudy, StudyKinectIsCheckedAsTheScenariosIs) {
+  expectError(kHead + "kinect: {resolution: hd}\nconditions:\n  - {name: a}\n", 4,
+              "kinect.resolution", "vga");
+  expectError(kHead + "kinect: {rate: 30}\nconditions:\n  - {name: a}\n", 4, "kinect.rate",
+              "unknown key");
 }
 
 }  // namespace

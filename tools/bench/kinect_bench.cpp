@@ -54,8 +54,9 @@ BENCHMARK_CAPTURE(BM_KinectFrame, embree / qvga, Caster::kEmbree, KinectResoluti
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_KinectFrame, embree / vga_mt, Caster::kEmbree, KinectResolution::kVga, 2, true)
     ->Unit(benchmark::kMillisecond);
-// The same rays with no fault at all: what the ray casting alone costs.
-BENCHMARK_CAPTURE(BM_KinectFrame, embree / vga_no_faults, Caster::kEmbree, KinectResolution::kVga,
+// Every fault switched off. The pixel passes still run (a switched-off fault is a neutral value,
+// not a branch), so this shows that a frame costs the same whichever faults are on.
+BENCHMARK_CAPTURE(BM_KinectFrame, embree / vga_faults_off, Caster::kEmbree, KinectResolution::kVga,
                   1, false)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_KinectFrame, bullet / vga, Caster::kBullet, KinectResolution::kVga, 1, true)

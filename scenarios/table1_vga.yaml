@@ -1,0 +1,22 @@
+# The paper's Table 1 (table1.yaml) with the Kinect at its native 640x480 instead of QVGA: the
+# same conditions, corridors and seeds, so the two studies differ only in the depth resolution.
+name: table1_vga
+scenario: paper_trial.yaml
+kinect: {resolution: vga}
+trials: 30
+seed: 2013
+worlds:
+  - ../worlds/paper_corridor.yaml
+  - ../worlds/narrow_doors_corridor.yaml
+  - ../worlds/wide_pillars_corridor.yaml
+conditions:
+  - name: daylight
+    lighting: lighting/daylight.yaml
+    paper: {successes: 27, trials: 30}
+  - name: direct_sunlight
+    lighting: lighting/direct_sunlight.yaml
+    sun_range: {azimuth_deg: [95, 125], elevation_deg: [35, 55]}  # around noon, through the windows
+    paper: {successes: 3, trials: 30}
+  - name: night
+    lighting: lighting/night.yaml
+    paper: {successes: 28, trials: 30}
