@@ -55,17 +55,23 @@ OccupancyGrid::OccupancyGrid(const OccupancyGridParams& params) : params_(params
   reset();
 }
 
+void OccupancyGrid::setPose(const Pose2& pose_odom_base) {
+  pose_ = pose_odom_base;
+  cos_yaw_ = std::cos(pose_.yaw_rad);
+  sin_yaw_ = std::sin(pose_.yaw_rad);
+}
+
 void OccupancyGrid::reset(const Pose2& pose_odom_base) {
   std::fill(log_odds_.begin(), log_odds_.end(), 0.0f);
   std::fill(evidence_.begin(), evidence_.end(), kNoEvidence);
   touched_.clear();
-  pose_ = pose_odom_base;
+  setPose(pose_odom_base);
   origin_ix_ = static_cast<std::int64_t>(std::floor(pose_.x_m / params_.cell_m)) - cells_ / 2;
   origin_iy_ = static_cast<std::int64_t>(std::floor(pose_.y_m / params_.cell_m)) - cells_ / 2;
 }
 
 void OccupancyGrid::moveTo(const Pose2& pose_odom_base) {
-  pose_ = pose_odom_base;
+  setPose(pose_odom_base);
   const std::int64_t new_ix =
       static_cast<std::int64_t>(std::floor(pose_.x_m / params_.cell_m)) - cells_ / 2;
   const std::int64_t new_iy =
@@ -101,8 +107,8 @@ std::int64_t OccupancyGrid::indexOfOdom(double x, double y) const {
 }
 
 std::int64_t OccupancyGrid::indexOfBase(const Eigen::Vector2d& point_base) const {
-  const double c = std::cos(pose_.yaw_rad);
-  const double s = std::sin(pose_.yaw_rad);
+  const double c = cos_yaw_;
+  const double s = sin_yaw_;
   return indexOfOdom(pose_.x_m + c * point_base.x() - s * point_base.y(),
                      pose_.y_m + s * point_base.x() + c * point_base.y());
 }
@@ -148,8 +154,8 @@ bool OccupancyGrid::isOccupied(const Eigen::Vector2d& point_base) const {
 Eigen::Vector2d OccupancyGrid::cellCentreBase(int ix, int iy) const {
   const double x = (static_cast<double>(origin_ix_ + ix) + 0.5) * params_.cell_m - pose_.x_m;
   const double y = (static_cast<double>(origin_iy_ + iy) + 0.5) * params_.cell_m - pose_.y_m;
-  const double c = std::cos(pose_.yaw_rad);
-  const double s = std::sin(pose_.yaw_rad);
+  const double c = cos_yaw_;
+  const double s = sin_yaw_;
   return {c * x + s * y, -s * x + c * y};
 }
 

@@ -76,10 +76,14 @@ class OccupancyGrid {
   [[nodiscard]] std::int64_t indexOfOdom(double x, double y) const;
   [[nodiscard]] std::int64_t indexOfBase(const Eigen::Vector2d& point_base) const;
   void mark(std::int64_t index, std::uint8_t evidence);
+  void setPose(const Pose2& pose_odom_base);
 
   OccupancyGridParams params_;
   int cells_ = 0;
   Pose2 pose_;
+  // The pose's rotation, kept with it: every point of a frame is rotated by it.
+  double cos_yaw_ = 1.0;
+  double sin_yaw_ = 0.0;
   // Odometry-frame cell index of window cell (0, 0).
   std::int64_t origin_ix_ = 0;
   std::int64_t origin_iy_ = 0;
