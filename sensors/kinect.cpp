@@ -14,7 +14,6 @@ namespace corridor::sensors {
 namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
-constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 // Offsets that keep visibility rays off the surface they start on.
 constexpr float kSurfaceOffsetM = 1e-3f;
 // The Nguyen angle terms blow up at 90 deg; the model was fitted up to about 80 deg.

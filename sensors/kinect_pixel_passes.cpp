@@ -63,8 +63,11 @@ inline void sourceTermsOfPixel(SourceTermArrays a, int angle_count, SourceTermCo
   float keep = grazing_keep;
   const float jump = c.edge_jump_fraction * z;
   // A neighbour without depth is an edge too.
-  const bool edge = !(std::abs(left - z) <= jump) | !(std::abs(right - z) <= jump) |
-                    !(std::abs(up - z) <= jump) | !(std::abs(down - z) <= jump);
+  const bool left_edge = !(std::abs(left - z) <= jump);
+  const bool right_edge = !(std::abs(right - z) <= jump);
+  const bool up_edge = !(std::abs(up - z) <= jump);
+  const bool down_edge = !(std::abs(down - z) <= jump);
+  const bool edge = left_edge | right_edge | up_edge | down_edge;
   keep *= edge ? c.edge_keep : 1.0f;
   // Pattern-to-background ratio in units of the threshold: half the pixels are lost at 1.
   const float rho = a.reflectance[i];
@@ -180,11 +183,11 @@ void faultsForRows(const FaultImages& images, const FaultConstants& constants, i
       const bool kept = PixelRandom::uniform(static_cast<std::uint16_t>(bits >> 48)) < keep;
       float z = z_true + noise_sigma[src] * gaussian[PixelRandom::gaussianIndex(bits >> 32)];
       float steps = fb / z * inv_step;
-      steps = (steps > 0.0f) & (steps < kMaxSteps) ? steps : 0.0f;
+      steps = ((steps > 0.0f) & (steps < kMaxSteps)) ? steps : 0.0f;
       const float quantised = static_cast<float>(roundToInt(steps)) * step;
       const float z_quantised =
           quantised > 0.0f ? fb / quantised : std::numeric_limits<float>::infinity();
-      z = c.disparity_quantisation & (z > 0.0f) ? z_quantised : z;
+      z = (c.disparity_quantisation & (z > 0.0f)) ? z_quantised : z;
       const bool in_range = (z >= min_depth) & (z <= max_depth);
       const bool has_depth = surface & lit & kept & in_range;
       depth[i] = has_depth ? z : kNaN;
