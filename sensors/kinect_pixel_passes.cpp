@@ -14,9 +14,9 @@ constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
 // Every pixel's arithmetic is unconditional and switched-off faults are neutral values (a product
 // with 1.0f, a sum with 0.0f, a min or max with a bound are exact), so that the loops below have
-// no branches and vectorise. The AVX2 clones run where the CPU has it;
-// both clones do the same IEEE operations (no FMA: the library is built with -ffp-contract=off),
-// so a frame is bit-identical whichever runs.
+// no branches and vectorise. The AVX2 clones run where the CPU has AVX2; both clones do the same
+// IEEE operations (no FMA: the library is built with -ffp-contract=off), so a frame is
+// bit-identical whichever runs.
 #define CORRIDOR_PIXEL_PASS __attribute__((target_clones("avx2", "default")))
 
 // x^n for a whole n in [1, 16] by squaring: the same products as a loop over n's bits.
