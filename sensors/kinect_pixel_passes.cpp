@@ -17,7 +17,18 @@ constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 // no branches and vectorise. The AVX2 clones run where the CPU has AVX2; both clones do the same
 // IEEE operations (no FMA: the library is built with -ffp-contract=off), so a frame is
 // bit-identical whichever runs.
+// ThreadSanitizer instruments the clones' ifunc resolver, which runs during relocation, before
+// its runtime exists, and crashes there: its build uses the baseline code only.
+#if defined(__SANITIZE_THREAD__)
+#define CORRIDOR_PIXEL_PASS
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define CORRIDOR_PIXEL_PASS
+#endif
+#endif
+#ifndef CORRIDOR_PIXEL_PASS
 #define CORRIDOR_PIXEL_PASS __attribute__((target_clones("avx2", "default")))
+#endif
 
 // x^n for a whole n in [1, 16] by squaring: the same products as a loop over n's bits.
 inline float powBySquaring(float x, int n) {
