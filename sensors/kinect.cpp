@@ -1,7 +1,5 @@
 #include "sensors/kinect.h"
 
-#include "sensors/kinect_pixel_passes.h"
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -126,6 +124,30 @@ Kinect::Kinect(const KinectParams& params, const nav::CameraMount& mount, std::u
                                  params_.grazing_exponent));
     angle_axial_factor_[at] = static_cast<float>(t_ratio * t_ratio);
   }
+  angle_tables_ = {angle_lateral_sigma_px_.data(), angle_grazing_keep_.data(),
+                   angle_axial_factor_.data(), kAngleTableSize};
+
+  const KinectFaults& f = params_.faults;
+  constexpr float kNoCap = std::numeric_limits<float>::infinity();
+  SourceTermConstants& sc = source_constants_;
+  sc.contrast_keep_floor = f.light ? 0.0f : 1.0f;
+  sc.contrast_noise_cap = f.light ? kNoCap : 1.0f;
+  sc.axial_sigma_cap = f.axial_noise ? kNoCap : 0.0f;
+  sc.edge_jump_fraction = static_cast<float>(params_.edge_jump_fraction);
+  sc.edge_keep = f.edge_dropout ? static_cast<float>(1.0 - params_.edge_dropout_probability) : 1.0f;
+  sc.projector_over_threshold =
+      static_cast<float>(params_.projector_irradiance_at_1m_w_m2 / params_.contrast_threshold);
+  sc.sensor_floor_w_m2 = static_cast<float>(params_.sensor_floor_irradiance_w_m2);
+  sc.contrast_softness = params_.contrast_softness;
+
+  FaultConstants& fc = fault_constants_;
+  fc.disparity_quantisation = f.disparity_quantisation;
+  fc.range_limits = f.range_limits;
+  fc.disparity_focal_times_baseline =
+      static_cast<float>(params_.disparity_focal_px * std::abs(params_.projector_offset_x_m));
+  fc.disparity_step_px = static_cast<float>(params_.disparity_step_px);
+  fc.min_depth_m = static_cast<float>(params_.min_depth_m);
+  fc.max_depth_m = static_cast<float>(params_.max_depth_m);
   band_stats_.resize(static_cast<std::size_t>(params_.threads));
 }
 
@@ -264,7 +286,6 @@ void Kinect::castAndPrepareRows(RayCaster& caster, int row_begin, int row_end, B
 }
 
 void Kinect::prepareSourceTermsForRows(int row_begin, int row_end) {
-  const KinectFaults& f = params_.faults;
   SourceTermImages images;
   images.width = intrinsics_.width;
   images.height = intrinsics_.height;
@@ -276,24 +297,7 @@ void Kinect::prepareSourceTermsForRows(int row_begin, int row_end) {
   images.lateral_sigma_px = lateral_sigma_px_.data();
   images.keep_probability = source_keep_.data();
   images.noise_sigma_m = source_noise_sigma_m_.data();
-  AngleTables angles;
-  angles.lateral_sigma_px = angle_lateral_sigma_px_.data();
-  angles.grazing_keep = angle_grazing_keep_.data();
-  angles.axial_angle_factor = angle_axial_factor_.data();
-  angles.size = kAngleTableSize;
-  constexpr float kNoCap = std::numeric_limits<float>::infinity();
-  SourceTermConstants constants;
-  constants.contrast_keep_floor = f.light ? 0.0f : 1.0f;
-  constants.contrast_noise_cap = f.light ? kNoCap : 1.0f;
-  constants.axial_sigma_cap = f.axial_noise ? kNoCap : 0.0f;
-  constants.edge_jump_fraction = static_cast<float>(params_.edge_jump_fraction);
-  constants.edge_keep =
-      f.edge_dropout ? static_cast<float>(1.0 - params_.edge_dropout_probability) : 1.0f;
-  constants.projector_over_threshold =
-      static_cast<float>(params_.projector_irradiance_at_1m_w_m2 / params_.contrast_threshold);
-  constants.sensor_floor_w_m2 = static_cast<float>(params_.sensor_floor_irradiance_w_m2);
-  constants.contrast_softness = params_.contrast_softness;
-  sourceTermsForRows(images, angles, constants, row_begin, row_end);
+  sourceTermsForRows(images, angle_tables_, source_constants_, row_begin, row_end);
 
   if (!sun_blinding_) return;
   // The sun seen through a window blinds the image around it.
@@ -312,7 +316,6 @@ void Kinect::prepareSourceTermsForRows(int row_begin, int row_end) {
 
 void Kinect::applyFaultsToRows(std::uint64_t frame_index, int row_begin, int row_end,
                                nav::DepthFrame& out, KinectFrameStats& stats) const {
-  const KinectFaults& f = params_.faults;
   FaultImages images;
   images.width = intrinsics_.width;
   images.height = intrinsics_.height;
@@ -321,23 +324,9 @@ void Kinect::applyFaultsToRows(std::uint64_t frame_index, int row_begin, int row
   images.keep_probability = source_keep_.data();
   images.noise_sigma_m = source_noise_sigma_m_.data();
   images.depth_m = out.depth_m.data();
-  FaultConstants constants;
+  FaultConstants constants = fault_constants_;
   constants.frame_key = random_.frameKey(frame_index);
-  constants.disparity_quantisation = f.disparity_quantisation;
-  constants.range_limits = f.range_limits;
-  constants.disparity_focal_times_baseline =
-      static_cast<float>(params_.disparity_focal_px * std::abs(params_.projector_offset_x_m));
-  constants.disparity_step_px = static_cast<float>(params_.disparity_step_px);
-  constants.min_depth_m = static_cast<float>(params_.min_depth_m);
-  constants.max_depth_m = static_cast<float>(params_.max_depth_m);
-  FaultCounts counts;
-  faultsForRows(images, constants, row_begin, row_end, counts);
-  stats.pixels += static_cast<std::int64_t>(row_end - row_begin) * intrinsics_.width;
-  stats.valid += counts.valid;
-  stats.no_surface += counts.no_surface;
-  stats.projector_shadow += counts.projector_shadow;
-  stats.dropped += counts.dropped;
-  stats.out_of_range += counts.out_of_range;
+  faultsForRows(images, constants, row_begin, row_end, stats);
 }
 
 void Kinect::capture(RayCaster& caster, const Eigen::Isometry3d& T_world_base,
@@ -370,15 +359,7 @@ void Kinect::capture(RayCaster& caster, const Eigen::Isometry3d& T_world_base,
     applyFaultsToRows(frame_index, begin, end, out, band_stats_[static_cast<std::size_t>(band)]);
   });
   stats_ = {};
-  for (const auto& s : band_stats_) {
-    stats_.pixels += s.pixels;
-    stats_.valid += s.valid;
-    stats_.no_surface += s.no_surface;
-    stats_.projector_shadow += s.projector_shadow;
-    stats_.dropped += s.dropped;
-    stats_.out_of_range += s.out_of_range;
-    stats_.sunlit += s.sunlit;
-  }
+  for (const auto& s : band_stats_) stats_ += s;
 }
 
 }  // namespace corridor::sensors

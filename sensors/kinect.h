@@ -7,7 +7,9 @@
 
 #include "nav/camera_mount.h"
 #include "nav/depth_frame.h"
+#include "sensors/kinect_frame_stats.h"
 #include "sensors/kinect_intrinsics.h"
+#include "sensors/kinect_pixel_passes.h"
 #include "sensors/lighting.h"
 #include "sensors/pixel_random.h"
 #include "sensors/ray_caster.h"
@@ -57,22 +59,6 @@ struct KinectParams {
 
   /// Throws std::invalid_argument naming the field and the bad value.
   void validate() const;
-};
-
-/// Why pixels of the last frame have no depth (a pixel counts once, under its first reason).
-struct KinectFrameStats {
-  std::int64_t pixels = 0;
-  std::int64_t valid = 0;
-  std::int64_t no_surface = 0;
-  std::int64_t projector_shadow = 0;
-  std::int64_t dropped = 0;  ///< grazing, edge, light or sun blinding, drawn together
-  std::int64_t out_of_range = 0;
-  std::int64_t sunlit = 0;  ///< pixels whose surface point the sun reaches
-
-  /// Fraction of pixels without depth.
-  [[nodiscard]] double dropoutFraction() const {
-    return pixels == 0 ? 0.0 : 1.0 - static_cast<double>(valid) / static_cast<double>(pixels);
-  }
 };
 
 /// The scene-side inputs of the light model, fixed for a trial.
@@ -160,6 +146,11 @@ class Kinect {
   std::vector<float> angle_lateral_sigma_px_;
   std::vector<float> angle_grazing_keep_;
   std::vector<float> angle_axial_factor_;
+  // The passes' per-frame constants, fixed by the params (a switched-off fault is a neutral
+  // value here and in the angle tables); only the fault pass's frame key changes per frame.
+  AngleTables angle_tables_;
+  SourceTermConstants source_constants_;
+  FaultConstants fault_constants_;
   std::vector<KinectFrameStats> band_stats_;
   bool sun_blinding_ = false;
   Eigen::Vector3f sun_direction_camera_ = Eigen::Vector3f::UnitZ();

@@ -157,7 +157,7 @@ void sourceTermsForRows(const SourceTermImages& in, const AngleTables& angles,
 
 CORRIDOR_PIXEL_PASS
 void faultsForRows(const FaultImages& images, const FaultConstants& constants, int row_begin,
-                   int row_end, FaultCounts& counts) {
+                   int row_end, KinectFrameStats& counts) {
   const FaultConstants c = constants;  // a local copy: no store in the loop can alias it
   const float* __restrict true_depth = images.true_depth_m;
   const float* __restrict lateral_sigma = images.lateral_sigma_px;
@@ -208,6 +208,7 @@ void faultsForRows(const FaultImages& images, const FaultConstants& constants, i
       dropped += surface & lit & !kept;
       out_of_range += surface & lit & kept & !in_range;
     }
+    counts.pixels += w;
     counts.valid += valid;
     counts.no_surface += no_surface;
     counts.projector_shadow += shadow;

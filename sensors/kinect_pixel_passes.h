@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "sensors/kinect_frame_stats.h"
 #include "sensors/ray_caster.h"
 
 namespace corridor::sensors {
@@ -117,17 +118,9 @@ struct FaultConstants {
   float max_depth_m = 4.0f;
 };
 
-/// Pixel counts by the first reason a pixel has no depth, as pass 2 finds them.
-struct FaultCounts {
-  std::int64_t valid = 0;
-  std::int64_t no_surface = 0;
-  std::int64_t projector_shadow = 0;
-  std::int64_t dropped = 0;
-  std::int64_t out_of_range = 0;
-};
-
-/// Pass 2 for rows [row_begin, row_end); adds to `counts`.
+/// Pass 2 for rows [row_begin, row_end); adds their pixels to `counts` by the first reason each
+/// has no depth (all but `sunlit`, which pass 0's caller counts).
 void faultsForRows(const FaultImages& images, const FaultConstants& constants, int row_begin,
-                   int row_end, FaultCounts& counts);
+                   int row_end, KinectFrameStats& counts);
 
 }  // namespace corridor::sensors
