@@ -86,7 +86,11 @@ Kinect::Kinect(const KinectParams& params, const nav::CameraMount& mount, std::u
       const Eigen::Vector3f ray(static_cast<float>((u - intrinsics_.cx_px) / intrinsics_.fx_px),
                                 static_cast<float>((v - intrinsics_.cy_px) / intrinsics_.fy_px),
                                 1.0f);
-      directions_camera_[static_cast<std::size_t>(v) * intrinsics_.width + u] = ray.normalized();
+      const Eigen::Vector3f unit = ray.normalized();
+      const std::size_t i = static_cast<std::size_t>(v) * intrinsics_.width + u;
+      directions_camera_.x[i] = unit.x();
+      directions_camera_.y[i] = unit.y();
+      directions_camera_.z[i] = unit.z();
     }
   }
   directions_world_.resize(pixels);
@@ -197,25 +201,40 @@ void Kinect::prepareSunBlinding() {
 
 void Kinect::castAndPrepareRows(RayCaster& caster, int row_begin, int row_end, BandScratch& scratch,
                                 KinectFrameStats& stats) {
+  scratch.segments.clear();
+  scratch.pixel.clear();
+  // Strip by strip, so that a strip's rays, hits and terms are still in the cache for the next
+  // step: over whole bands, these row-local steps spent more time on memory than on arithmetic.
+  for (int strip = row_begin; strip < row_end; strip += kStripRows) {
+    const int strip_end = std::min(strip + kStripRows, row_end);
+    castAndDescribeRows(caster, strip, strip_end);
+    collectSunQueries(strip, strip_end, scratch);
+    markProjectorShadows(strip, strip_end, scratch);
+  }
+  applySunlight(caster, scratch, stats);
+}
+
+void Kinect::castAndDescribeRows(RayCaster& caster, int row_begin, int row_end) {
   const int w = intrinsics_.width;
   const std::size_t begin = static_cast<std::size_t>(row_begin) * w;
   const std::size_t end = static_cast<std::size_t>(row_end) * w;
-  const Eigen::Matrix3f R = T_world_camera_.linear().cast<float>();
-  for (std::size_t i = begin; i < end; ++i) directions_world_[i] = R * directions_camera_[i];
-  const Eigen::Vector3f origin = T_world_camera_.translation().cast<float>();
-  caster.castRows(origin, directions_world_, w, row_begin, row_end, hits_);
-
-  const Lighting& light = environment_.lighting;
-  const bool sun = params_.faults.light && light.sun && light.sun_irradiance_w_m2 > 0.0;
-  const auto ambient = static_cast<float>(light.ambient_irradiance_w_m2);
-  const auto reflectance_count = static_cast<std::int32_t>(environment_.reflectance.size());
+  rotateDirections(T_world_camera_.linear().cast<float>(), directions_camera_, begin, end,
+                   directions_world_);
+  caster.castRows(T_world_camera_.translation().cast<float>(), directions_world_, w, row_begin,
+                  row_end, hits_);
   SurfaceTermImages images;
-  images.hits = hits_.data();
-  images.directions_camera = directions_camera_.front().data();
-  images.directions_world = directions_world_.front().data();
+  images.distance_m = hits_.distance_m.data();
+  images.normal_x = hits_.normal_x.data();
+  images.normal_y = hits_.normal_y.data();
+  images.normal_z = hits_.normal_z.data();
+  images.surface_id = hits_.surface_id.data();
+  images.camera_z = directions_camera_.z.data();
+  images.world_x = directions_world_.x.data();
+  images.world_y = directions_world_.y.data();
+  images.world_z = directions_world_.z.data();
   images.reflectance_by_surface = reflectance_by_surface_.data();
-  images.surface_count = reflectance_count;
-  images.ambient_w_m2 = ambient;
+  images.surface_count = static_cast<std::int32_t>(environment_.reflectance.size());
+  images.ambient_w_m2 = static_cast<float>(environment_.lighting.ambient_irradiance_w_m2);
   images.true_depth_m = true_depth_.data();
   images.cos_incidence = cos_incidence_.data();
   images.reflectance = reflectance_.data();
@@ -223,15 +242,21 @@ void Kinect::castAndPrepareRows(RayCaster& caster, int row_begin, int row_end, B
   images.shadowed = shadowed_.data();
   images.sunlit = sunlit_.data();
   surfaceTermsForPixels(images, begin, end);
+}
 
-  scratch.segments.clear();
-  scratch.pixel.clear();
-  for (std::size_t i = begin; sun && i < end; ++i) {
-    const RayHit& hit = hits_[i];
-    if (!hit.hit()) continue;
-    const Eigen::Vector3f normal(hit.normal[0], hit.normal[1], hit.normal[2]);
+void Kinect::collectSunQueries(int row_begin, int row_end, BandScratch& scratch) const {
+  const Lighting& light = environment_.lighting;
+  if (!(params_.faults.light && light.sun && light.sun_irradiance_w_m2 > 0.0)) return;
+  const Eigen::Vector3f origin = T_world_camera_.translation().cast<float>();
+  const std::size_t begin = static_cast<std::size_t>(row_begin) * intrinsics_.width;
+  const std::size_t end = static_cast<std::size_t>(row_end) * intrinsics_.width;
+  for (std::size_t i = begin; i < end; ++i) {
+    if (!hits_.hit(i)) continue;
+    const Eigen::Vector3f normal(hits_.normal_x[i], hits_.normal_y[i], hits_.normal_z[i]);
     if (normal.cast<double>().dot(sun_direction_world_) <= 0.0) continue;
-    const Eigen::Vector3f point = origin + hit.distance_m * directions_world_[i];
+    const Eigen::Vector3f direction(directions_world_.x[i], directions_world_.y[i],
+                                    directions_world_.z[i]);
+    const Eigen::Vector3f point = origin + hits_.distance_m[i] * direction;
     const Eigen::Vector3d start = (point + kSurfaceOffsetM * normal).cast<double>();
     for (const auto& window : environment_.windows) {
       Eigen::Vector3d at;
@@ -242,25 +267,32 @@ void Kinect::castAndPrepareRows(RayCaster& caster, int row_begin, int row_end, B
       }
     }
   }
-  if (!scratch.segments.empty()) {
-    caster.occluded(scratch.segments, scratch.blocked);
-    const Eigen::Vector3f sun_direction = sun_direction_world_.cast<float>();
-    const auto sun_irradiance = static_cast<float>(light.sun_irradiance_w_m2);
-    for (std::size_t k = 0; k < scratch.segments.size(); ++k) {
-      if (scratch.blocked[k] != 0) continue;
-      const auto i = static_cast<std::size_t>(scratch.pixel[k]);
-      sunlit_[i] = 1;
-      ++stats.sunlit;
-      const RayHit& hit = hits_[i];
-      const float facing = hit.normal[0] * sun_direction.x() + hit.normal[1] * sun_direction.y() +
-                           hit.normal[2] * sun_direction.z();
-      background_[i] = ambient + sun_irradiance * std::max(0.0f, facing);
-    }
-  }
+}
 
-  // Projector shadows along each row, the projector's epipolar line: sweeping away from the
-  // projector, a point whose projector column falls behind one already passed is hidden from it.
+void Kinect::applySunlight(RayCaster& caster, BandScratch& scratch, KinectFrameStats& stats) {
+  if (scratch.segments.empty()) return;
+  caster.occluded(scratch.segments, scratch.blocked);
+  const Lighting& light = environment_.lighting;
+  const auto ambient = static_cast<float>(light.ambient_irradiance_w_m2);
+  const Eigen::Vector3f sun_direction = sun_direction_world_.cast<float>();
+  const auto sun_irradiance = static_cast<float>(light.sun_irradiance_w_m2);
+  for (std::size_t k = 0; k < scratch.segments.size(); ++k) {
+    if (scratch.blocked[k] != 0) continue;
+    const auto i = static_cast<std::size_t>(scratch.pixel[k]);
+    sunlit_[i] = 1;
+    ++stats.sunlit;
+    const float facing = hits_.normal_x[i] * sun_direction.x() +
+                         hits_.normal_y[i] * sun_direction.y() +
+                         hits_.normal_z[i] * sun_direction.z();
+    background_[i] = ambient + sun_irradiance * std::max(0.0f, facing);
+  }
+}
+
+void Kinect::markProjectorShadows(int row_begin, int row_end, BandScratch& scratch) {
+  // Along each row, the projector's epipolar line: sweeping away from the projector, a point
+  // whose projector column falls behind one already passed is hidden from it.
   if (!params_.faults.projector_shadows) return;
+  const int w = intrinsics_.width;
   const auto fb = static_cast<float>(intrinsics_.fx_px * params_.projector_offset_x_m);
   const bool projector_right = params_.projector_offset_x_m > 0.0;
   constexpr float kInfinity = std::numeric_limits<float>::infinity();
@@ -306,7 +338,9 @@ void Kinect::prepareSourceTermsForRows(int row_begin, int row_end) {
   const std::size_t begin = static_cast<std::size_t>(row_begin) * intrinsics_.width;
   const std::size_t end = static_cast<std::size_t>(row_end) * intrinsics_.width;
   for (std::size_t i = begin; i < end; ++i) {
-    const float c = directions_camera_[i].dot(sun_direction_camera_);
+    const Eigen::Vector3f direction(directions_camera_.x[i], directions_camera_.y[i],
+                                    directions_camera_.z[i]);
+    const float c = direction.dot(sun_direction_camera_);
     if (c > cos_blind && source_keep_[i] > 0.0f) {
       const float fraction = std::acos(std::min(1.0f, c)) / blind_radius;
       source_keep_[i] *= fraction * fraction;

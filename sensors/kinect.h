@@ -86,7 +86,7 @@ class Kinect {
   [[nodiscard]] const nav::CameraMount& mount() const { return mount_; }
   [[nodiscard]] const nav::CameraIntrinsics& intrinsics() const { return intrinsics_; }
   /// Per-pixel ground truth of the last frame, before any fault: first hits of the nominal rays.
-  [[nodiscard]] const std::vector<RayHit>& lastHits() const { return hits_; }
+  [[nodiscard]] const HitImage& lastHits() const { return hits_; }
   /// True z-depth per pixel of the last frame (NaN: no surface).
   [[nodiscard]] const std::vector<float>& lastTrueDepth() const { return true_depth_; }
   /// 1 where the sun reached the pixel's surface point in the last frame.
@@ -104,6 +104,11 @@ class Kinect {
   struct BandScratch;
   void castAndPrepareRows(RayCaster& caster, int row_begin, int row_end, BandScratch& scratch,
                           KinectFrameStats& stats);
+  // The row-local steps of castAndPrepareRows, run strip by strip.
+  void castAndDescribeRows(RayCaster& caster, int row_begin, int row_end);
+  void collectSunQueries(int row_begin, int row_end, BandScratch& scratch) const;
+  void markProjectorShadows(int row_begin, int row_end, BandScratch& scratch);
+  void applySunlight(RayCaster& caster, BandScratch& scratch, KinectFrameStats& stats);
   void prepareSourceTermsForRows(int row_begin, int row_end);
   void applyFaultsToRows(std::uint64_t frame_index, int row_begin, int row_end,
                          nav::DepthFrame& out, KinectFrameStats& stats) const;
@@ -119,9 +124,9 @@ class Kinect {
 
   // Per-frame working state, reused from frame to frame.
   Eigen::Isometry3d T_world_camera_ = Eigen::Isometry3d::Identity();
-  std::vector<Eigen::Vector3f> directions_camera_;  // unit, per pixel
-  std::vector<Eigen::Vector3f> directions_world_;
-  std::vector<RayHit> hits_;
+  RayDirections directions_camera_;  // unit, per pixel
+  RayDirections directions_world_;
+  HitImage hits_;
   std::vector<float> true_depth_;  // z along the optical axis; NaN for no surface
   std::vector<float> cos_incidence_;
   std::vector<std::uint8_t> sunlit_;
@@ -143,6 +148,9 @@ class Kinect {
   std::vector<BandScratch> scratch_;
   // Functions of the incidence angle, tabulated over its cosine (see AngleTables).
   static constexpr int kAngleTableSize = 2048;
+  // Rows per strip of castAndPrepareRows: two ray tiles high; a VGA strip's arrays take about
+  // 300 KB, well inside a core's L2 cache.
+  static constexpr int kStripRows = 8;
   std::vector<float> angle_lateral_sigma_px_;
   std::vector<float> angle_grazing_keep_;
   std::vector<float> angle_axial_factor_;

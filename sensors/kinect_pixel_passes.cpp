@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "sensors/pixel_random.h"
+#include "sensors/vector_clones.h"
 
 namespace corridor::sensors {
 
@@ -14,21 +16,8 @@ constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
 // Every pixel's arithmetic is unconditional and switched-off faults are neutral values (a product
 // with 1.0f, a sum with 0.0f, a min or max with a bound are exact), so that the loops below have
-// no branches and vectorise. The AVX2 clones run where the CPU has AVX2; both clones do the same
-// IEEE operations (no FMA: the library is built with -ffp-contract=off), so a frame is
-// bit-identical whichever runs.
-// ThreadSanitizer instruments the clones' ifunc resolver, which runs during relocation, before
-// its runtime exists, and crashes there: its build uses the baseline code only.
-#if defined(__SANITIZE_THREAD__)
-#define CORRIDOR_PIXEL_PASS
-#elif defined(__has_feature)
-#if __has_feature(thread_sanitizer)
-#define CORRIDOR_PIXEL_PASS
-#endif
-#endif
-#ifndef CORRIDOR_PIXEL_PASS
-#define CORRIDOR_PIXEL_PASS __attribute__((target_clones("avx2", "default")))
-#endif
+// no branches and vectorise; each pass is built for several instruction sets (see
+// vector_clones.h), all giving the same bits.
 
 // x^n for a whole n in [1, 16] by squaring: the same products as a loop over n's bits.
 inline float powBySquaring(float x, int n) {
@@ -96,11 +85,39 @@ inline void sourceTermsOfPixel(SourceTermArrays a, int angle_count, SourceTermCo
 
 }  // namespace
 
-CORRIDOR_PIXEL_PASS
+CORRIDOR_VECTOR_CLONES
+void rotateDirections(const Eigen::Matrix3f& rotation, const RayDirections& from, std::size_t begin,
+                      std::size_t end, RayDirections& to) {
+  const float* __restrict x = from.x.data();
+  const float* __restrict y = from.y.data();
+  const float* __restrict z = from.z.data();
+  float* __restrict out_x = to.x.data();
+  float* __restrict out_y = to.y.data();
+  float* __restrict out_z = to.z.data();
+  const float r00 = rotation(0, 0), r01 = rotation(0, 1), r02 = rotation(0, 2);
+  const float r10 = rotation(1, 0), r11 = rotation(1, 1), r12 = rotation(1, 2);
+  const float r20 = rotation(2, 0), r21 = rotation(2, 1), r22 = rotation(2, 2);
+  // Summed as Eigen sums a 3-vector's products (its reduction halves the range: a0 + (a1 + a2)),
+  // so the rays are the ones an Eigen product gives.
+#pragma omp simd
+  for (std::size_t i = begin; i < end; ++i) {
+    out_x[i] = r00 * x[i] + (r01 * y[i] + r02 * z[i]);
+    out_y[i] = r10 * x[i] + (r11 * y[i] + r12 * z[i]);
+    out_z[i] = r20 * x[i] + (r21 * y[i] + r22 * z[i]);
+  }
+}
+
+CORRIDOR_VECTOR_CLONES
 void surfaceTermsForPixels(const SurfaceTermImages& in, std::size_t begin, std::size_t end) {
-  const RayHit* __restrict hits = in.hits;
-  const float* __restrict camera = in.directions_camera;
-  const float* __restrict world = in.directions_world;
+  const float* __restrict distance = in.distance_m;
+  const float* __restrict normal_x = in.normal_x;
+  const float* __restrict normal_y = in.normal_y;
+  const float* __restrict normal_z = in.normal_z;
+  const std::int32_t* __restrict surface_id = in.surface_id;
+  const float* __restrict camera_z = in.camera_z;
+  const float* __restrict world_x = in.world_x;
+  const float* __restrict world_y = in.world_y;
+  const float* __restrict world_z = in.world_z;
   const float* __restrict by_surface = in.reflectance_by_surface;
   float* __restrict true_depth = in.true_depth_m;
   float* __restrict cos_incidence = in.cos_incidence;
@@ -108,25 +125,28 @@ void surfaceTermsForPixels(const SurfaceTermImages& in, std::size_t begin, std::
   float* __restrict background = in.background_w_m2;
   std::uint8_t* __restrict shadowed = in.shadowed;
   std::uint8_t* __restrict sunlit = in.sunlit;
-  const int last_surface = in.surface_count - 1;
+  const auto unknown_surface = static_cast<std::uint32_t>(in.surface_count);
   const float ambient = in.ambient_w_m2;
-  // Branch-free, though it does not vectorise: a RayHit mixes floats and an int.
+#pragma omp simd
   for (std::size_t i = begin; i < end; ++i) {
-    const RayHit& hit = hits[i];
-    const bool surface = hit.surface_id >= 0;
-    const bool known = surface & (hit.surface_id <= last_surface);
-    reflectance[i] = by_surface[known ? hit.surface_id : last_surface + 1];
-    const float facing = hit.normal[0] * world[3 * i] + hit.normal[1] * world[3 * i + 1] +
-                         hit.normal[2] * world[3 * i + 2];
-    true_depth[i] = surface ? hit.distance_m * camera[3 * i + 2] : kNaN;
-    cos_incidence[i] = surface ? std::min(std::max(-facing, 0.0f), 1.0f) : 0.0f;
+    const std::int32_t id = surface_id[i];
+    const bool surface = id >= 0;
+    // A miss (-1) wraps to the largest unsigned value, so one min sends misses and unknown ids to
+    // the trailing entry (a select in the index would keep the gather from vectorising).
+    reflectance[i] = by_surface[std::min(static_cast<std::uint32_t>(id), unknown_surface)];
+    const float facing =
+        normal_x[i] * world_x[i] + normal_y[i] * world_y[i] + normal_z[i] * world_z[i];
+    true_depth[i] = surface ? distance[i] * camera_z[i] : kNaN;
+    // The select inside the clamp: outside it, GCC 12 gives up on vectorising the loop.
+    cos_incidence[i] = std::min(std::max(surface ? -facing : 0.0f, 0.0f), 1.0f);
     background[i] = ambient;
-    shadowed[i] = 0;
-    sunlit[i] = 0;
   }
+  // The byte images apart, with a vector width of their own.
+  std::memset(shadowed + begin, 0, end - begin);
+  std::memset(sunlit + begin, 0, end - begin);
 }
 
-CORRIDOR_PIXEL_PASS
+CORRIDOR_VECTOR_CLONES
 void sourceTermsForRows(const SourceTermImages& in, const AngleTables& angles,
                         const SourceTermConstants& constants, int row_begin, int row_end) {
   const SourceTermArrays a{
@@ -155,7 +175,7 @@ void sourceTermsForRows(const SourceTermImages& in, const AngleTables& angles,
   }
 }
 
-CORRIDOR_PIXEL_PASS
+CORRIDOR_VECTOR_CLONES
 void faultsForRows(const FaultImages& images, const FaultConstants& constants, int row_begin,
                    int row_end, KinectFrameStats& counts) {
   const FaultConstants c = constants;  // a local copy: no store in the loop can alias it

@@ -4,8 +4,10 @@
 #include <cstddef>
 #include <cstdint>
 
+#include <Eigen/Core>
+
 #include "sensors/kinect_frame_stats.h"
-#include "sensors/ray_caster.h"
+#include "sensors/ray_directions.h"
 
 namespace corridor::sensors {
 
@@ -28,11 +30,24 @@ Real nguyenAxialSigma(Real z_m, Real angle_factor) {
 /// Pass 2, faultsForRows: each output pixel draws its lateral shift, reads the terms of the point
 /// it lands on, and keeps a noisy, quantised depth or loses it for a counted reason.
 
+/// Writes `rotation` * `from` into `to` for pixels [begin, end) (both already sized): the rays in
+/// the frame the rotation maps into.
+void rotateDirections(const Eigen::Matrix3f& rotation, const RayDirections& from, std::size_t begin,
+                      std::size_t end, RayDirections& to);
+
 /// Inputs and outputs of pass 0, whole images indexed by pixel.
 struct SurfaceTermImages {
-  const RayHit* hits = nullptr;
-  const float* directions_camera = nullptr;  ///< unit rays, x y z per pixel, optical frame
-  const float* directions_world = nullptr;   ///< the same rays in the world frame
+  // The caster's hits (see HitImage).
+  const float* distance_m = nullptr;
+  const float* normal_x = nullptr;
+  const float* normal_y = nullptr;
+  const float* normal_z = nullptr;
+  const std::int32_t* surface_id = nullptr;
+  const float* camera_z = nullptr;  ///< the unit rays' optical-axis component
+  // The same unit rays in the world frame, the frame of the normals.
+  const float* world_x = nullptr;
+  const float* world_y = nullptr;
+  const float* world_z = nullptr;
   /// By surface id, surface_count entries, then one more for misses and unknown ids.
   const float* reflectance_by_surface = nullptr;
   int surface_count = 0;

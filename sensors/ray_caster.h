@@ -2,21 +2,12 @@
 
 #include <Eigen/Core>
 #include <cstdint>
-#include <limits>
 #include <vector>
 
+#include "sensors/hit_image.h"
+#include "sensors/ray_directions.h"
+
 namespace corridor::sensors {
-
-/// What a ray met first: the distance along its unit direction (infinity for a miss), the unit
-/// surface normal facing back along the ray, and the id of the surface (a body id of the world).
-struct RayHit {
-  float distance_m = std::numeric_limits<float>::infinity();
-  float normal[3] = {0.0f, 0.0f, 0.0f};
-  std::int32_t surface_id = -1;
-
-  /// True when the ray met something.
-  [[nodiscard]] bool hit() const { return surface_id >= 0; }
-};
 
 /// A straight segment for visibility queries, in world coordinates.
 struct Segment {
@@ -35,12 +26,11 @@ class RayCaster {
   virtual void sync() = 0;
 
   /// Casts one ray per pixel for rows [row_begin, row_end) of a `width`-wide image, from `origin`
-  /// along the unit world-frame `directions` (row-major, whole image), writing the first hit of
-  /// each pixel into `hits` (whole image, same indexing). Safe to call concurrently on disjoint
-  /// rows once sync() has returned.
-  virtual void castRows(const Eigen::Vector3f& origin,
-                        const std::vector<Eigen::Vector3f>& directions, int width, int row_begin,
-                        int row_end, std::vector<RayHit>& hits) = 0;
+  /// along the unit world-frame `directions` (whole image), writing the first hit of each pixel
+  /// into `hits` (whole image, already sized). Safe to call concurrently on disjoint rows once
+  /// sync() has returned.
+  virtual void castRows(const Eigen::Vector3f& origin, const RayDirections& directions, int width,
+                        int row_begin, int row_end, HitImage& hits) = 0;
 
   /// For each segment, writes 1 when any surface lies strictly between its ends, else 0
   /// (`blocked` is resized). Safe to call concurrently once sync() has returned.

@@ -51,6 +51,8 @@ target_link_libraries(corridor_sim
           nlohmann_json::nlohmann_json corridor_warnings)
 # Snapshots build on the simulator, never the other way round.
 add_subdirectory(render)
-# The normals of a packet's hits are computed for all its lanes at once: no errno on sqrt, so
-# that the loop vectorises (the values are the same).
-set_source_files_properties(embree_ray_caster.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
+# The normals of a packet's hits are computed for all its lanes at once: -O3 in every build type,
+# no errno or trap semantics on sqrt and division, and no FMA, so that the loop vectorises with the
+# same values in every clone.
+set_source_files_properties(embree_ray_caster.cpp PROPERTIES COMPILE_OPTIONS
+  "-O3;-fno-math-errno;-fno-trapping-math;-ffp-contract=off")

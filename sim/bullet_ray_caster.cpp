@@ -124,29 +124,24 @@ void BulletRayCaster::sync() {
 }
 
 void BulletRayCaster::castRows(const Eigen::Vector3f& origin,
-                               const std::vector<Eigen::Vector3f>& directions, int width,
-                               int row_begin, int row_end, std::vector<sensors::RayHit>& hits) {
+                               const sensors::RayDirections& directions, int width, int row_begin,
+                               int row_end, sensors::HitImage& hits) {
   const btVector3 from(origin.x(), origin.y(), origin.z());
   for (int v = row_begin; v < row_end; ++v) {
     for (int u = 0; u < width; ++u) {
       const std::size_t i = static_cast<std::size_t>(v) * width + u;
-      const Eigen::Vector3f& d = directions[i];
-      const btVector3 to = from + kMaxRayM * btVector3(d.x(), d.y(), d.z());
+      const btVector3 d(directions.x[i], directions.y[i], directions.z[i]);
+      const btVector3 to = from + kMaxRayM * d;
       float fraction = 1.0f;
       btVector3 normal;
       int body = -1;
-      sensors::RayHit& out = hits[i];
       if (!impl_->cast(from, to, fraction, normal, body)) {
-        out = sensors::RayHit{};
+        hits.setMiss(i);
         continue;
       }
       normal.normalize();
-      if (normal.dot(btVector3(d.x(), d.y(), d.z())) > 0) normal = -normal;
-      out.distance_m = fraction * kMaxRayM;
-      out.normal[0] = normal.x();
-      out.normal[1] = normal.y();
-      out.normal[2] = normal.z();
-      out.surface_id = body;
+      if (normal.dot(d) > 0) normal = -normal;
+      hits.setHit(i, fraction * kMaxRayM, normal.x(), normal.y(), normal.z(), body);
     }
   }
 }

@@ -20,8 +20,8 @@ class BulletRayCaster final : public sensors::RayCaster {
   BulletRayCaster& operator=(const BulletRayCaster&) = delete;
 
   void sync() override;
-  void castRows(const Eigen::Vector3f& origin, const std::vector<Eigen::Vector3f>& directions,
-                int width, int row_begin, int row_end, std::vector<sensors::RayHit>& hits) override;
+  void castRows(const Eigen::Vector3f& origin, const sensors::RayDirections& directions, int width,
+                int row_begin, int row_end, sensors::HitImage& hits) override;
   void occluded(const std::vector<sensors::Segment>& segments,
                 std::vector<std::uint8_t>& blocked) override;
 

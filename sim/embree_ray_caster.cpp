@@ -9,21 +9,122 @@
 #include <stdexcept>
 #include <string>
 
+#include "sensors/vector_clones.h"
 #include "sim/solid_mesh.h"
 
 namespace corridor::sim {
 
 namespace {
 constexpr int kTile = 4;  // 4x4 pixels: one 16-ray packet
+constexpr int kLanes = kTile * kTile;
 // Segments stop this fraction short of their end so the target surface itself does not count.
 constexpr float kSegmentEndFraction = 1.0f - 1e-4f;
+
+// The pixels of one tile: its first column and row, and how many of each lie inside the rows
+// being cast (a tile at the image's right or bottom edge may be cut).
+struct TileBounds {
+  int u0, v0, columns, rows;
+  [[nodiscard]] bool full() const { return columns == kTile && rows == kTile; }
+};
+
+// One packet's results by lane (lane = row * kTile + column within the tile).
+struct TileHits {
+  alignas(64) float distance[kLanes];
+  alignas(64) float normal_x[kLanes];
+  alignas(64) float normal_y[kLanes];
+  alignas(64) float normal_z[kLanes];
+  alignas(64) std::int32_t surface[kLanes];
+};
+
+// Puts the tile's rays into the packet and resets its per-ray state. A lane outside the tile's
+// bounds is switched off and takes the tile's first ray, which Embree ignores.
+void loadTile(const sensors::RayDirections& directions, int width, const TileBounds& tile,
+              RTCRayHit16& packet, int* valid) {
+  if (tile.full()) {
+    for (int r = 0; r < kTile; ++r) {
+      const auto at = static_cast<std::size_t>(tile.v0 + r) * width + tile.u0;
+      std::memcpy(packet.ray.dir_x + r * kTile, directions.x.data() + at, kTile * sizeof(float));
+      std::memcpy(packet.ray.dir_y + r * kTile, directions.y.data() + at, kTile * sizeof(float));
+      std::memcpy(packet.ray.dir_z + r * kTile, directions.z.data() + at, kTile * sizeof(float));
+    }
+    for (int k = 0; k < kLanes; ++k) valid[k] = -1;
+  } else {
+    for (int k = 0; k < kLanes; ++k) {
+      const int column = k % kTile, row = k / kTile;
+      const bool inside = column < tile.columns && row < tile.rows;
+      valid[k] = inside ? -1 : 0;
+      const auto at = static_cast<std::size_t>(tile.v0 + (inside ? row : 0)) * width + tile.u0 +
+                      (inside ? column : 0);
+      packet.ray.dir_x[k] = directions.x[at];
+      packet.ray.dir_y[k] = directions.y[at];
+      packet.ray.dir_z[k] = directions.z[at];
+    }
+  }
+  for (int k = 0; k < kLanes; ++k) {
+    packet.ray.tnear[k] = 0.0f;
+    packet.ray.tfar[k] = std::numeric_limits<float>::infinity();
+    packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+    packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+  }
+}
+
+// The packet's hits as distances, unit normals facing back along the rays, and body ids, for all
+// lanes at once (the packet is structure-of-arrays, so the first loop vectorises).
+CORRIDOR_VECTOR_CLONES
+void readOutPacket(const RTCRayHit16& packet, const int* first_box_of_geometry,
+                   const int* body_of_box, TileHits& out) {
+  for (int k = 0; k < kLanes; ++k) {
+    const bool hit = packet.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+    const float nx = packet.hit.Ng_x[k], ny = packet.hit.Ng_y[k], nz = packet.hit.Ng_z[k];
+    const float facing =
+        nx * packet.ray.dir_x[k] + ny * packet.ray.dir_y[k] + nz * packet.ray.dir_z[k];
+    const float scale = (facing > 0.0f ? -1.0f : 1.0f) / std::sqrt(nx * nx + ny * ny + nz * nz);
+    out.distance[k] = hit ? packet.ray.tfar[k] : sensors::HitImage::kMissDistance;
+    out.normal_x[k] = hit ? nx * scale : 0.0f;
+    out.normal_y[k] = hit ? ny * scale : 0.0f;
+    out.normal_z[k] = hit ? nz * scale : 0.0f;
+  }
+  for (int k = 0; k < kLanes; ++k) {
+    const unsigned geometry = packet.hit.geomID[k];
+    out.surface[k] = geometry == RTC_INVALID_GEOMETRY_ID
+                         ? -1
+                         : body_of_box[first_box_of_geometry[geometry] +
+                                       static_cast<int>(packet.hit.primID[k] / kBoxTriangles)];
+  }
+}
+
+// Copies the tile's lanes that lie inside its bounds to their pixels.
+void storeTile(const TileHits& tile_hits, int width, const TileBounds& tile,
+               sensors::HitImage& hits) {
+  for (int r = 0; r < tile.rows; ++r) {
+    const auto at = static_cast<std::size_t>(tile.v0 + r) * width + tile.u0;
+    const int lane = r * kTile;
+    if (tile.columns == kTile) {  // whole rows of a tile: fixed-size copies, no library call
+      std::memcpy(hits.distance_m.data() + at, tile_hits.distance + lane, sizeof(float) * kTile);
+      std::memcpy(hits.normal_x.data() + at, tile_hits.normal_x + lane, sizeof(float) * kTile);
+      std::memcpy(hits.normal_y.data() + at, tile_hits.normal_y + lane, sizeof(float) * kTile);
+      std::memcpy(hits.normal_z.data() + at, tile_hits.normal_z + lane, sizeof(float) * kTile);
+      std::memcpy(hits.surface_id.data() + at, tile_hits.surface + lane,
+                  sizeof(std::int32_t) * kTile);
+      continue;
+    }
+    for (int c = 0; c < tile.columns; ++c) {
+      hits.setHit(at + c, tile_hits.distance[lane + c], tile_hits.normal_x[lane + c],
+                  tile_hits.normal_y[lane + c], tile_hits.normal_z[lane + c],
+                  tile_hits.surface[lane + c]);
+    }
+  }
+}
 }  // namespace
 
 struct EmbreeRayCaster::Impl {
   const World& world;
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
-  std::vector<int> static_solid_of_box;  // static mesh: triangle / 12 -> body id
+  // The body of every box of every mesh: a hit on primitive p of geometry g belongs to
+  // body_of_box[first_box_of_geometry[g] + p / kBoxTriangles].
+  std::vector<int> body_of_box;
+  std::vector<int> first_box_of_geometry;
   struct MovingBox {
     int body_id;
     unsigned geom_id;
@@ -32,7 +133,6 @@ struct EmbreeRayCaster::Impl {
     Eigen::Isometry3d pose;
   };
   std::vector<MovingBox> moving;
-  std::vector<int> body_of_geometry;  // geomID -> body id for moving boxes (-1: static mesh)
   // Reused by sync(): a moved box's mesh.
   std::vector<Eigen::Vector3f> box_vertices;
   std::vector<std::array<std::uint32_t, 3>> box_triangles;
@@ -51,10 +151,10 @@ struct EmbreeRayCaster::Impl {
       const Solid& s = solids[id];
       if (s.mass_kg > 0.0) continue;
       appendBoxMesh(solidPose(s), s.half_extents_m, vertices, triangles);
-      static_solid_of_box.push_back(static_cast<int>(id));
+      body_of_box.push_back(static_cast<int>(id));
     }
     const unsigned static_id = attachMesh(vertices, triangles, RTC_BUILD_QUALITY_HIGH);
-    body_of_geometry.resize(static_id + 1, -1);
+    first_box_of_geometry.resize(static_id + 1, 0);
 
     for (std::size_t id = 0; id < solids.size(); ++id) {
       const Solid& s = solids[id];
@@ -64,8 +164,9 @@ struct EmbreeRayCaster::Impl {
       const Eigen::Isometry3d pose = world.bodyPose(static_cast<int>(id));
       appendBoxMesh(pose, s.half_extents_m, vertices, triangles);
       const unsigned geom_id = attachMesh(vertices, triangles, RTC_BUILD_QUALITY_LOW);
-      if (body_of_geometry.size() <= geom_id) body_of_geometry.resize(geom_id + 1, -1);
-      body_of_geometry[geom_id] = static_cast<int>(id);
+      if (first_box_of_geometry.size() <= geom_id) first_box_of_geometry.resize(geom_id + 1, 0);
+      first_box_of_geometry[geom_id] = static_cast<int>(body_of_box.size());
+      body_of_box.push_back(static_cast<int>(id));
       moving.push_back(
           {static_cast<int>(id), geom_id, rtcGetGeometry(scene, geom_id), s.half_extents_m, pose});
     }
@@ -103,12 +204,6 @@ struct EmbreeRayCaster::Impl {
     rtcReleaseGeometry(geometry);  // the scene holds it
     return id;
   }
-
-  int bodyOf(unsigned geom_id, unsigned prim_id) const {
-    const int moving_body = body_of_geometry[geom_id];
-    if (moving_body >= 0) return moving_body;
-    return static_solid_of_box[prim_id / kBoxTriangles];
-  }
 };
 
 EmbreeRayCaster::EmbreeRayCaster(const World& world) : impl_(std::make_unique<Impl>(world)) {}
@@ -140,16 +235,14 @@ void EmbreeRayCaster::sync() {
 }
 
 void EmbreeRayCaster::castRows(const Eigen::Vector3f& origin,
-                               const std::vector<Eigen::Vector3f>& directions, int width,
-                               int row_begin, int row_end, std::vector<sensors::RayHit>& hits) {
+                               const sensors::RayDirections& directions, int width, int row_begin,
+                               int row_end, sensors::HitImage& hits) {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   alignas(64) RTCRayHit16 packet;
-  alignas(64) int valid[16];
-  int pixel[16];
   // Fields that are the same for every ray of every packet.
-  for (int k = 0; k < 16; ++k) {
+  for (int k = 0; k < kLanes; ++k) {
     packet.ray.org_x[k] = origin.x();
     packet.ray.org_y[k] = origin.y();
     packet.ray.org_z[k] = origin.z();
@@ -158,47 +251,16 @@ void EmbreeRayCaster::castRows(const Eigen::Vector3f& origin,
     packet.ray.id[k] = static_cast<unsigned>(k);
     packet.ray.flags[k] = 0;
   }
-  alignas(64) float scale[16];
   std::memset(&packet.hit, 0, sizeof(packet.hit));  // lanes that miss keep defined normals
+  TileHits tile;
+  alignas(64) int valid[kLanes];
   for (int v0 = row_begin; v0 < row_end; v0 += kTile) {
     for (int u0 = 0; u0 < width; u0 += kTile) {
-      const bool full_tile = u0 + kTile <= width && v0 + kTile <= row_end;
-      for (int k = 0; k < 16; ++k) {
-        const int u = u0 + k % kTile;
-        const int v = v0 + k / kTile;
-        const bool inside = full_tile || (u < width && v < row_end);
-        valid[k] = inside ? -1 : 0;
-        pixel[k] = inside ? v * width + u : -1;
-        const Eigen::Vector3f& d = directions[static_cast<std::size_t>(inside ? pixel[k] : 0)];
-        packet.ray.dir_x[k] = d.x();
-        packet.ray.dir_y[k] = d.y();
-        packet.ray.dir_z[k] = d.z();
-        packet.ray.tnear[k] = 0.0f;
-        packet.ray.tfar[k] = std::numeric_limits<float>::infinity();
-        packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-        packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
-      }
+      const TileBounds bounds{u0, v0, std::min(kTile, width - u0), std::min(kTile, row_end - v0)};
+      loadTile(directions, width, bounds, packet, valid);
       rtcIntersect16(valid, impl_->scene, &context, &packet);
-      // Unit normals facing back along the rays, for all lanes at once (the packet is SoA).
-      for (int k = 0; k < 16; ++k) {
-        const float nx = packet.hit.Ng_x[k], ny = packet.hit.Ng_y[k], nz = packet.hit.Ng_z[k];
-        const float facing =
-            nx * packet.ray.dir_x[k] + ny * packet.ray.dir_y[k] + nz * packet.ray.dir_z[k];
-        scale[k] = (facing > 0.0f ? -1.0f : 1.0f) / std::sqrt(nx * nx + ny * ny + nz * nz);
-      }
-      for (int k = 0; k < 16; ++k) {
-        if (pixel[k] < 0) continue;
-        sensors::RayHit& out = hits[static_cast<std::size_t>(pixel[k])];
-        if (packet.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) {
-          out = sensors::RayHit{};
-          continue;
-        }
-        out.distance_m = packet.ray.tfar[k];
-        out.normal[0] = packet.hit.Ng_x[k] * scale[k];
-        out.normal[1] = packet.hit.Ng_y[k] * scale[k];
-        out.normal[2] = packet.hit.Ng_z[k] * scale[k];
-        out.surface_id = impl_->bodyOf(packet.hit.geomID[k], packet.hit.primID[k]);
-      }
+      readOutPacket(packet, impl_->first_box_of_geometry.data(), impl_->body_of_box.data(), tile);
+      storeTile(tile, width, bounds, hits);
     }
   }
 }

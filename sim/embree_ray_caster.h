@@ -20,8 +20,8 @@ class EmbreeRayCaster final : public sensors::RayCaster {
   EmbreeRayCaster& operator=(const EmbreeRayCaster&) = delete;
 
   void sync() override;
-  void castRows(const Eigen::Vector3f& origin, const std::vector<Eigen::Vector3f>& directions,
-                int width, int row_begin, int row_end, std::vector<sensors::RayHit>& hits) override;
+  void castRows(const Eigen::Vector3f& origin, const sensors::RayDirections& directions, int width,
+                int row_begin, int row_end, sensors::HitImage& hits) override;
   void occluded(const std::vector<sensors::Segment>& segments,
                 std::vector<std::uint8_t>& blocked) override;
 

@@ -16,19 +16,17 @@ class FacingPlaneCaster final : public RayCaster {
  public:
   explicit FacingPlaneCaster(double distance_m) : distance_m_(distance_m) {}
   void sync() override {}
-  void castRows(const Eigen::Vector3f& origin, const std::vector<Eigen::Vector3f>& directions,
-                int width, int row_begin, int row_end, std::vector<RayHit>& hits) override {
+  void castRows(const Eigen::Vector3f& origin, const RayDirections& directions, int width,
+                int row_begin, int row_end, HitImage& hits) override {
     for (int v = row_begin; v < row_end; ++v) {
       for (int u = 0; u < width; ++u) {
         const std::size_t i = static_cast<std::size_t>(v) * width + u;
-        const Eigen::Vector3f& d = directions[i];
-        RayHit hit;
-        if (d.x() > 0.0f) {
-          hit.distance_m = static_cast<float>((distance_m_ - origin.x()) / d.x());
-          hit.normal[0] = -1.0f;
-          hit.surface_id = 0;
+        if (directions.x[i] > 0.0f) {
+          hits.setHit(i, static_cast<float>((distance_m_ - origin.x()) / directions.x[i]), -1.0f,
+                      0.0f, 0.0f, 0);
+        } else {
+          hits.setMiss(i);
         }
-        hits[i] = hit;
       }
     }
   }
