@@ -80,21 +80,15 @@ Kinect::Kinect(const KinectParams& params, const nav::CameraMount& mount, std::u
   params_.validate();
   mount_.validate();
   const auto pixels = static_cast<std::size_t>(intrinsics_.width) * intrinsics_.height;
-  directions_camera_.resize(pixels);
-  for (int v = 0; v < intrinsics_.height; ++v) {
-    for (int u = 0; u < intrinsics_.width; ++u) {
-      const Eigen::Vector3f ray(static_cast<float>((u - intrinsics_.cx_px) / intrinsics_.fx_px),
-                                static_cast<float>((v - intrinsics_.cy_px) / intrinsics_.fy_px),
-                                1.0f);
-      const Eigen::Vector3f unit = ray.normalized();
-      const std::size_t i = static_cast<std::size_t>(v) * intrinsics_.width + u;
-      directions_camera_.x[i] = unit.x();
-      directions_camera_.y[i] = unit.y();
-      directions_camera_.z[i] = unit.z();
-    }
+  camera_ray_x_.resize(static_cast<std::size_t>(intrinsics_.width));
+  camera_ray_y_.resize(static_cast<std::size_t>(intrinsics_.height));
+  for (int u = 0; u < intrinsics_.width; ++u) {
+    camera_ray_x_[u] = static_cast<float>((u - intrinsics_.cx_px) / intrinsics_.fx_px);
   }
-  directions_world_.resize(pixels);
-  hits_.resize(pixels);
+  for (int v = 0; v < intrinsics_.height; ++v) {
+    camera_ray_y_[v] = static_cast<float>((v - intrinsics_.cy_px) / intrinsics_.fy_px);
+  }
+  surface_id_.resize(pixels);
   true_depth_.resize(pixels);
   cos_incidence_.resize(pixels);
   sunlit_.resize(pixels);
@@ -203,66 +197,79 @@ void Kinect::castAndPrepareRows(RayCaster& caster, int row_begin, int row_end, B
                                 KinectFrameStats& stats) {
   scratch.segments.clear();
   scratch.pixel.clear();
+  scratch.sun_facing.clear();
   // Strip by strip, so that a strip's rays, hits and terms are still in the cache for the next
   // step: over whole bands, these row-local steps spent more time on memory than on arithmetic.
   for (int strip = row_begin; strip < row_end; strip += kStripRows) {
     const int strip_end = std::min(strip + kStripRows, row_end);
-    castAndDescribeRows(caster, strip, strip_end);
+    castAndDescribeRows(caster, strip, strip_end, scratch);
     collectSunQueries(strip, strip_end, scratch);
     markProjectorShadows(strip, strip_end, scratch);
   }
   applySunlight(caster, scratch, stats);
 }
 
-void Kinect::castAndDescribeRows(RayCaster& caster, int row_begin, int row_end) {
+void Kinect::castAndDescribeRows(RayCaster& caster, int row_begin, int row_end,
+                                 BandScratch& scratch) {
   const int w = intrinsics_.width;
   const std::size_t begin = static_cast<std::size_t>(row_begin) * w;
-  const std::size_t end = static_cast<std::size_t>(row_end) * w;
-  rotateDirections(T_world_camera_.linear().cast<float>(), directions_camera_, begin, end,
-                   directions_world_);
-  caster.castRows(T_world_camera_.translation().cast<float>(), directions_world_, w, row_begin,
-                  row_end, hits_);
+  const std::size_t count = static_cast<std::size_t>(row_end - row_begin) * w;
+  scratch.camera_rays.resize(count);
+  scratch.world_rays.resize(count);
+  scratch.hits.resize(count);
+  cameraRaysForRows(camera_ray_x_.data(), camera_ray_y_.data(), w, row_begin, row_end,
+                    scratch.camera_rays);
+  rotateDirections(T_world_camera_.linear().cast<float>(), scratch.camera_rays, 0, count,
+                   scratch.world_rays);
+  caster.castRows(T_world_camera_.translation().cast<float>(), scratch.world_rays, w, scratch.hits);
+  // Inputs are the strip's, outputs the whole image's from the strip's first pixel on.
   SurfaceTermImages images;
-  images.distance_m = hits_.distance_m.data();
-  images.normal_x = hits_.normal_x.data();
-  images.normal_y = hits_.normal_y.data();
-  images.normal_z = hits_.normal_z.data();
-  images.surface_id = hits_.surface_id.data();
-  images.camera_z = directions_camera_.z.data();
-  images.world_x = directions_world_.x.data();
-  images.world_y = directions_world_.y.data();
-  images.world_z = directions_world_.z.data();
+  images.distance_m = scratch.hits.distance_m.data();
+  images.normal_x = scratch.hits.normal_x.data();
+  images.normal_y = scratch.hits.normal_y.data();
+  images.normal_z = scratch.hits.normal_z.data();
+  images.surface_id = scratch.hits.surface_id.data();
+  images.camera_z = scratch.camera_rays.z.data();
+  images.world_x = scratch.world_rays.x.data();
+  images.world_y = scratch.world_rays.y.data();
+  images.world_z = scratch.world_rays.z.data();
   images.reflectance_by_surface = reflectance_by_surface_.data();
   images.surface_count = static_cast<std::int32_t>(environment_.reflectance.size());
   images.ambient_w_m2 = static_cast<float>(environment_.lighting.ambient_irradiance_w_m2);
-  images.true_depth_m = true_depth_.data();
-  images.cos_incidence = cos_incidence_.data();
-  images.reflectance = reflectance_.data();
-  images.background_w_m2 = background_.data();
-  images.shadowed = shadowed_.data();
-  images.sunlit = sunlit_.data();
-  surfaceTermsForPixels(images, begin, end);
+  images.surface_id_out = surface_id_.data() + begin;
+  images.true_depth_m = true_depth_.data() + begin;
+  images.cos_incidence = cos_incidence_.data() + begin;
+  images.reflectance = reflectance_.data() + begin;
+  images.background_w_m2 = background_.data() + begin;
+  images.shadowed = shadowed_.data() + begin;
+  images.sunlit = sunlit_.data() + begin;
+  surfaceTermsForPixels(images, 0, count);
 }
 
 void Kinect::collectSunQueries(int row_begin, int row_end, BandScratch& scratch) const {
   const Lighting& light = environment_.lighting;
   if (!(params_.faults.light && light.sun && light.sun_irradiance_w_m2 > 0.0)) return;
   const Eigen::Vector3f origin = T_world_camera_.translation().cast<float>();
+  const Eigen::Vector3f sun_direction = sun_direction_world_.cast<float>();
   const std::size_t begin = static_cast<std::size_t>(row_begin) * intrinsics_.width;
-  const std::size_t end = static_cast<std::size_t>(row_end) * intrinsics_.width;
-  for (std::size_t i = begin; i < end; ++i) {
-    if (!hits_.hit(i)) continue;
-    const Eigen::Vector3f normal(hits_.normal_x[i], hits_.normal_y[i], hits_.normal_z[i]);
+  const std::size_t count = static_cast<std::size_t>(row_end - row_begin) * intrinsics_.width;
+  const HitImage& hits = scratch.hits;
+  const RayDirections& rays = scratch.world_rays;
+  for (std::size_t k = 0; k < count; ++k) {
+    if (!hits.hit(k)) continue;
+    const Eigen::Vector3f normal(hits.normal_x[k], hits.normal_y[k], hits.normal_z[k]);
     if (normal.cast<double>().dot(sun_direction_world_) <= 0.0) continue;
-    const Eigen::Vector3f direction(directions_world_.x[i], directions_world_.y[i],
-                                    directions_world_.z[i]);
-    const Eigen::Vector3f point = origin + hits_.distance_m[i] * direction;
+    const Eigen::Vector3f direction(rays.x[k], rays.y[k], rays.z[k]);
+    const Eigen::Vector3f point = origin + hits.distance_m[k] * direction;
     const Eigen::Vector3d start = (point + kSurfaceOffsetM * normal).cast<double>();
     for (const auto& window : environment_.windows) {
       Eigen::Vector3d at;
       if (window.crossing(start, sun_direction_world_, at)) {
         scratch.segments.push_back({start.cast<float>(), at.cast<float>()});
-        scratch.pixel.push_back(static_cast<std::int32_t>(i));
+        scratch.pixel.push_back(static_cast<std::int32_t>(begin + k));
+        scratch.sun_facing.push_back(hits.normal_x[k] * sun_direction.x() +
+                                     hits.normal_y[k] * sun_direction.y() +
+                                     hits.normal_z[k] * sun_direction.z());
         break;
       }
     }
@@ -274,17 +281,13 @@ void Kinect::applySunlight(RayCaster& caster, BandScratch& scratch, KinectFrameS
   caster.occluded(scratch.segments, scratch.blocked);
   const Lighting& light = environment_.lighting;
   const auto ambient = static_cast<float>(light.ambient_irradiance_w_m2);
-  const Eigen::Vector3f sun_direction = sun_direction_world_.cast<float>();
   const auto sun_irradiance = static_cast<float>(light.sun_irradiance_w_m2);
   for (std::size_t k = 0; k < scratch.segments.size(); ++k) {
     if (scratch.blocked[k] != 0) continue;
     const auto i = static_cast<std::size_t>(scratch.pixel[k]);
     sunlit_[i] = 1;
     ++stats.sunlit;
-    const float facing = hits_.normal_x[i] * sun_direction.x() +
-                         hits_.normal_y[i] * sun_direction.y() +
-                         hits_.normal_z[i] * sun_direction.z();
-    background_[i] = ambient + sun_irradiance * std::max(0.0f, facing);
+    background_[i] = ambient + sun_irradiance * std::max(0.0f, scratch.sun_facing[k]);
   }
 }
 
@@ -335,17 +338,20 @@ void Kinect::prepareSourceTermsForRows(int row_begin, int row_end) {
   // The sun seen through a window blinds the image around it.
   const auto cos_blind = static_cast<float>(std::cos(params_.sun_blind_radius_deg * kDegToRad));
   const auto blind_radius = static_cast<float>(params_.sun_blind_radius_deg * kDegToRad);
-  const std::size_t begin = static_cast<std::size_t>(row_begin) * intrinsics_.width;
-  const std::size_t end = static_cast<std::size_t>(row_end) * intrinsics_.width;
-  for (std::size_t i = begin; i < end; ++i) {
-    const Eigen::Vector3f direction(directions_camera_.x[i], directions_camera_.y[i],
-                                    directions_camera_.z[i]);
-    const float c = direction.dot(sun_direction_camera_);
-    if (c > cos_blind && source_keep_[i] > 0.0f) {
-      const float fraction = std::acos(std::min(1.0f, c)) / blind_radius;
-      source_keep_[i] *= fraction * fraction;
+  for (int v = row_begin; v < row_end; ++v) {
+    for (int u = 0; u < intrinsics_.width; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * intrinsics_.width + u;
+      const float c = cameraRay(u, v).dot(sun_direction_camera_);
+      if (c > cos_blind && source_keep_[i] > 0.0f) {
+        const float fraction = std::acos(std::min(1.0f, c)) / blind_radius;
+        source_keep_[i] *= fraction * fraction;
+      }
     }
   }
+}
+
+Eigen::Vector3f Kinect::cameraRay(int u, int v) const {
+  return unitCameraRay(camera_ray_x_[u], camera_ray_y_[v]);
 }
 
 void Kinect::applyFaultsToRows(std::uint64_t frame_index, int row_begin, int row_end,
@@ -380,7 +386,7 @@ void Kinect::capture(RayCaster& caster, const Eigen::Isometry3d& T_world_base,
   }
   out.intrinsics = intrinsics_;
   out.stamp_s = stamp_s;
-  out.depth_m.resize(hits_.size());
+  out.depth_m.resize(surface_id_.size());
   forEachBand(params_.threads, intrinsics_.height, [&](int band, int begin, int end) {
     auto& stats = band_stats_[static_cast<std::size_t>(band)];
     stats = {};

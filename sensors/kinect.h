@@ -85,8 +85,9 @@ class Kinect {
   [[nodiscard]] const KinectParams& params() const { return params_; }
   [[nodiscard]] const nav::CameraMount& mount() const { return mount_; }
   [[nodiscard]] const nav::CameraIntrinsics& intrinsics() const { return intrinsics_; }
-  /// Per-pixel ground truth of the last frame, before any fault: first hits of the nominal rays.
-  [[nodiscard]] const HitImage& lastHits() const { return hits_; }
+  /// Per-pixel ground truth of the last frame, before any fault: the id of the surface each
+  /// nominal ray met first (-1: none).
+  [[nodiscard]] const std::vector<std::int32_t>& lastSurfaceIds() const { return surface_id_; }
   /// True z-depth per pixel of the last frame (NaN: no surface).
   [[nodiscard]] const std::vector<float>& lastTrueDepth() const { return true_depth_; }
   /// 1 where the sun reached the pixel's surface point in the last frame.
@@ -105,7 +106,7 @@ class Kinect {
   void castAndPrepareRows(RayCaster& caster, int row_begin, int row_end, BandScratch& scratch,
                           KinectFrameStats& stats);
   // The row-local steps of castAndPrepareRows, run strip by strip.
-  void castAndDescribeRows(RayCaster& caster, int row_begin, int row_end);
+  void castAndDescribeRows(RayCaster& caster, int row_begin, int row_end, BandScratch& scratch);
   void collectSunQueries(int row_begin, int row_end, BandScratch& scratch) const;
   void markProjectorShadows(int row_begin, int row_end, BandScratch& scratch);
   void applySunlight(RayCaster& caster, BandScratch& scratch, KinectFrameStats& stats);
@@ -113,6 +114,8 @@ class Kinect {
   void applyFaultsToRows(std::uint64_t frame_index, int row_begin, int row_end,
                          nav::DepthFrame& out, KinectFrameStats& stats) const;
   void prepareSunBlinding();
+  // The unit ray of pixel (u, v) in the optical frame, as cameraRaysForRows makes it.
+  [[nodiscard]] Eigen::Vector3f cameraRay(int u, int v) const;
 
   KinectParams params_;
   nav::CameraMount mount_;
@@ -124,10 +127,12 @@ class Kinect {
 
   // Per-frame working state, reused from frame to frame.
   Eigen::Isometry3d T_world_camera_ = Eigen::Isometry3d::Identity();
-  RayDirections directions_camera_;  // unit, per pixel
-  RayDirections directions_world_;
-  HitImage hits_;
-  std::vector<float> true_depth_;  // z along the optical axis; NaN for no surface
+  // The unnormalised ray of pixel (u, v) is (camera_ray_x_[u], camera_ray_y_[v], 1): rays are
+  // made per strip from these, which is cheaper than reading a whole image of them back.
+  std::vector<float> camera_ray_x_;
+  std::vector<float> camera_ray_y_;
+  std::vector<std::int32_t> surface_id_;  // what each nominal ray met first; -1 for nothing
+  std::vector<float> true_depth_;         // z along the optical axis; NaN for no surface
   std::vector<float> cos_incidence_;
   std::vector<std::uint8_t> sunlit_;
   std::vector<std::uint8_t> shadowed_;
@@ -138,11 +143,16 @@ class Kinect {
   std::vector<float> lateral_sigma_px_;
   std::vector<float> source_keep_;  // probability of keeping its depth; negative: in shadow
   std::vector<float> source_noise_sigma_m_;  // axial sigma, raised where the contrast is low
-  // Sun-visibility queries of one band of rows.
+  // One band's working state: the current strip's rays and hits (strip-local, reused strip after
+  // strip, so they stay in the cache) and the band's sun-visibility queries.
   struct BandScratch {
+    RayDirections camera_rays;
+    RayDirections world_rays;
+    HitImage hits;
     std::vector<Segment> segments;
     std::vector<std::uint8_t> blocked;
     std::vector<std::int32_t> pixel;
+    std::vector<float> sun_facing;        // cosine between each queried surface and the sun
     std::vector<float> projector_column;  // one row's projector columns
   };
   std::vector<BandScratch> scratch_;

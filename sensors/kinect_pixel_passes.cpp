@@ -86,6 +86,28 @@ inline void sourceTermsOfPixel(SourceTermArrays a, int angle_count, SourceTermCo
 }  // namespace
 
 CORRIDOR_VECTOR_CLONES
+void cameraRaysForRows(const float* ray_x, const float* ray_y, int width, int row_begin,
+                       int row_end, RayDirections& out) {
+  const float* __restrict columns = ray_x;
+  float* __restrict out_x = out.x.data();
+  float* __restrict out_y = out.y.data();
+  float* __restrict out_z = out.z.data();
+  for (int v = row_begin; v < row_end; ++v) {
+    const float y = ray_y[v];
+    const auto row = static_cast<std::size_t>(v - row_begin) * width;
+#pragma omp simd
+    for (int u = 0; u < width; ++u) {
+      // unitCameraRay, spelt out so that it vectorises.
+      const float x = columns[u];
+      const float norm = cameraRayNorm(x, y);
+      out_x[row + u] = x / norm;
+      out_y[row + u] = y / norm;
+      out_z[row + u] = 1.0f / norm;
+    }
+  }
+}
+
+CORRIDOR_VECTOR_CLONES
 void rotateDirections(const Eigen::Matrix3f& rotation, const RayDirections& from, std::size_t begin,
                       std::size_t end, RayDirections& to) {
   const float* __restrict x = from.x.data();
@@ -125,11 +147,13 @@ void surfaceTermsForPixels(const SurfaceTermImages& in, std::size_t begin, std::
   float* __restrict background = in.background_w_m2;
   std::uint8_t* __restrict shadowed = in.shadowed;
   std::uint8_t* __restrict sunlit = in.sunlit;
+  std::int32_t* __restrict surface_id_out = in.surface_id_out;
   const auto unknown_surface = static_cast<std::uint32_t>(in.surface_count);
   const float ambient = in.ambient_w_m2;
 #pragma omp simd
   for (std::size_t i = begin; i < end; ++i) {
     const std::int32_t id = surface_id[i];
+    surface_id_out[i] = id;
     const bool surface = id >= 0;
     // A miss (-1) wraps to the largest unsigned value, so one min sends misses and unknown ids to
     // the trailing entry (a select in the index would keep the gather from vectorising).

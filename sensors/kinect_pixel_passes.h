@@ -30,6 +30,22 @@ Real nguyenAxialSigma(Real z_m, Real angle_factor) {
 /// Pass 2, faultsForRows: each output pixel draws its lateral shift, reads the terms of the point
 /// it lands on, and keeps a noisy, quantised depth or loses it for a counted reason.
 
+/// The length of (x, y, 1), summed as Eigen sums a 3-vector's squares: x^2 + (y^2 + 1). Dividing
+/// by it gives the bits of Eigen's normalized().
+inline float cameraRayNorm(float x, float y) { return std::sqrt(x * x + (y * y + 1.0f)); }
+
+/// The unit ray through the point (x, y, 1) of the optical frame.
+inline Eigen::Vector3f unitCameraRay(float x, float y) {
+  const float norm = cameraRayNorm(x, y);
+  return {x / norm, y / norm, 1.0f / norm};
+}
+
+/// Writes the unit rays of rows [row_begin, row_end) of a `width`-wide image into `out` (sized
+/// for those rows, indexed from the first): pixel (u, v)'s ray is unitCameraRay(ray_x[u],
+/// ray_y[v]).
+void cameraRaysForRows(const float* ray_x, const float* ray_y, int width, int row_begin,
+                       int row_end, RayDirections& out);
+
 /// Writes `rotation` * `from` into `to` for pixels [begin, end) (both already sized): the rays in
 /// the frame the rotation maps into.
 void rotateDirections(const Eigen::Matrix3f& rotation, const RayDirections& from, std::size_t begin,
@@ -51,13 +67,14 @@ struct SurfaceTermImages {
   /// By surface id, surface_count entries, then one more for misses and unknown ids.
   const float* reflectance_by_surface = nullptr;
   int surface_count = 0;
-  float ambient_w_m2 = 0.0f;         ///< the background of every pixel before the sun is added
-  float* true_depth_m = nullptr;     ///< out: z along the optical axis, NaN for no surface
-  float* cos_incidence = nullptr;    ///< out: in [0, 1], 0 for no surface
-  float* reflectance = nullptr;      ///< out
-  float* background_w_m2 = nullptr;  ///< out: the ambient irradiance
-  std::uint8_t* shadowed = nullptr;  ///< out: cleared
-  std::uint8_t* sunlit = nullptr;    ///< out: cleared
+  float ambient_w_m2 = 0.0f;  ///< the background of every pixel before the sun is added
+  std::int32_t* surface_id_out = nullptr;  ///< out: a copy of surface_id
+  float* true_depth_m = nullptr;           ///< out: z along the optical axis, NaN for no surface
+  float* cos_incidence = nullptr;          ///< out: in [0, 1], 0 for no surface
+  float* reflectance = nullptr;            ///< out
+  float* background_w_m2 = nullptr;        ///< out: the ambient irradiance
+  std::uint8_t* shadowed = nullptr;        ///< out: cleared
+  std::uint8_t* sunlit = nullptr;          ///< out: cleared
 };
 
 /// Pass 0 for pixels [begin, end).

@@ -25,12 +25,12 @@ class RayCaster {
   /// Brings moving geometry (pushed boxes) up to date with the physics; call once per frame.
   virtual void sync() = 0;
 
-  /// Casts one ray per pixel for rows [row_begin, row_end) of a `width`-wide image, from `origin`
-  /// along the unit world-frame `directions` (whole image), writing the first hit of each pixel
-  /// into `hits` (whole image, already sized). Safe to call concurrently on disjoint rows once
-  /// sync() has returned.
+  /// Casts one ray per pixel of an image `width` pixels wide (a whole image, or a strip of one's
+  /// rows), from `origin` along the unit world-frame `directions`, writing each pixel's first hit
+  /// into `hits` (as large as `directions`, already sized). Safe to call concurrently with
+  /// distinct outputs once sync() has returned.
   virtual void castRows(const Eigen::Vector3f& origin, const RayDirections& directions, int width,
-                        int row_begin, int row_end, HitImage& hits) = 0;
+                        HitImage& hits) = 0;
 
   /// For each segment, writes 1 when any surface lies strictly between its ends, else 0
   /// (`blocked` is resized). Safe to call concurrently once sync() has returned.

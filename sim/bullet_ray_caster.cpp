@@ -124,25 +124,22 @@ void BulletRayCaster::sync() {
 }
 
 void BulletRayCaster::castRows(const Eigen::Vector3f& origin,
-                               const sensors::RayDirections& directions, int width, int row_begin,
-                               int row_end, sensors::HitImage& hits) {
+                               const sensors::RayDirections& directions, int /*width*/,
+                               sensors::HitImage& hits) {
   const btVector3 from(origin.x(), origin.y(), origin.z());
-  for (int v = row_begin; v < row_end; ++v) {
-    for (int u = 0; u < width; ++u) {
-      const std::size_t i = static_cast<std::size_t>(v) * width + u;
-      const btVector3 d(directions.x[i], directions.y[i], directions.z[i]);
-      const btVector3 to = from + kMaxRayM * d;
-      float fraction = 1.0f;
-      btVector3 normal;
-      int body = -1;
-      if (!impl_->cast(from, to, fraction, normal, body)) {
-        hits.setMiss(i);
-        continue;
-      }
-      normal.normalize();
-      if (normal.dot(d) > 0) normal = -normal;
-      hits.setHit(i, fraction * kMaxRayM, normal.x(), normal.y(), normal.z(), body);
+  for (std::size_t i = 0; i < directions.size(); ++i) {
+    const btVector3 d(directions.x[i], directions.y[i], directions.z[i]);
+    const btVector3 to = from + kMaxRayM * d;
+    float fraction = 1.0f;
+    btVector3 normal;
+    int body = -1;
+    if (!impl_->cast(from, to, fraction, normal, body)) {
+      hits.setMiss(i);
+      continue;
     }
+    normal.normalize();
+    if (normal.dot(d) > 0) normal = -normal;
+    hits.setHit(i, fraction * kMaxRayM, normal.x(), normal.y(), normal.z(), body);
   }
 }
 

@@ -21,7 +21,7 @@ class BulletRayCaster final : public sensors::RayCaster {
 
   void sync() override;
   void castRows(const Eigen::Vector3f& origin, const sensors::RayDirections& directions, int width,
-                int row_begin, int row_end, sensors::HitImage& hits) override;
+                sensors::HitImage& hits) override;
   void occluded(const std::vector<sensors::Segment>& segments,
                 std::vector<std::uint8_t>& blocked) override;
 

@@ -235,8 +235,9 @@ void EmbreeRayCaster::sync() {
 }
 
 void EmbreeRayCaster::castRows(const Eigen::Vector3f& origin,
-                               const sensors::RayDirections& directions, int width, int row_begin,
-                               int row_end, sensors::HitImage& hits) {
+                               const sensors::RayDirections& directions, int width,
+                               sensors::HitImage& hits) {
+  const int rows = width > 0 ? static_cast<int>(directions.size() / width) : 0;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
@@ -254,9 +255,9 @@ void EmbreeRayCaster::castRows(const Eigen::Vector3f& origin,
   std::memset(&packet.hit, 0, sizeof(packet.hit));  // lanes that miss keep defined normals
   TileHits tile;
   alignas(64) int valid[kLanes];
-  for (int v0 = row_begin; v0 < row_end; v0 += kTile) {
+  for (int v0 = 0; v0 < rows; v0 += kTile) {
     for (int u0 = 0; u0 < width; u0 += kTile) {
-      const TileBounds bounds{u0, v0, std::min(kTile, width - u0), std::min(kTile, row_end - v0)};
+      const TileBounds bounds{u0, v0, std::min(kTile, width - u0), std::min(kTile, rows - v0)};
       loadTile(directions, width, bounds, packet, valid);
       rtcIntersect16(valid, impl_->scene, &context, &packet);
       readOutPacket(packet, impl_->first_box_of_geometry.data(), impl_->body_of_box.data(), tile);

@@ -16,17 +16,14 @@ class FacingPlaneCaster final : public RayCaster {
  public:
   explicit FacingPlaneCaster(double distance_m) : distance_m_(distance_m) {}
   void sync() override {}
-  void castRows(const Eigen::Vector3f& origin, const RayDirections& directions, int width,
-                int row_begin, int row_end, HitImage& hits) override {
-    for (int v = row_begin; v < row_end; ++v) {
-      for (int u = 0; u < width; ++u) {
-        const std::size_t i = static_cast<std::size_t>(v) * width + u;
-        if (directions.x[i] > 0.0f) {
-          hits.setHit(i, static_cast<float>((distance_m_ - origin.x()) / directions.x[i]), -1.0f,
-                      0.0f, 0.0f, 0);
-        } else {
-          hits.setMiss(i);
-        }
+  void castRows(const Eigen::Vector3f& origin, const RayDirections& directions, int /*width*/,
+                HitImage& hits) override {
+    for (std::size_t i = 0; i < directions.size(); ++i) {
+      if (directions.x[i] > 0.0f) {
+        hits.setHit(i, static_cast<float>((distance_m_ - origin.x()) / directions.x[i]), -1.0f,
+                    0.0f, 0.0f, 0);
+      } else {
+        hits.setMiss(i);
       }
     }
   }

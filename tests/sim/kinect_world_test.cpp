@@ -124,7 +124,7 @@ TEST_F(KinectWorldTest, ProjectorShadowLiesBesideTheBoxAwayFromTheProjector) {
     const std::size_t row = static_cast<std::size_t>(v) * k.width;
     int left = -1, right = -1;
     for (int u = 0; u < k.width; ++u) {
-      if (kinect.lastHits().surface_id[row + u] == box) {
+      if (kinect.lastSurfaceIds()[row + u] == box) {
         if (left < 0) left = u;
         right = u;
       }
@@ -178,7 +178,7 @@ TEST_F(KinectWorldTest, SunlitFloorAtTwoMetresLosesItsDepthInDirectSunOnly) {
     for (std::size_t i = 0; i < frame.depth_m.size(); ++i) {
       const float z = sun_probe.lastTrueDepth()[i];
       if (sun_probe.lastSunlit()[i] == 0 || !(z > 1.8f && z < 2.2f)) continue;
-      if (sun_probe.lastHits().surface_id[i] != world_.findBody("floor")) continue;
+      if (sun_probe.lastSurfaceIds()[i] != world_.findBody("floor")) continue;
       ++patch_pixels;
       lost += std::isnan(frame.depth_m[i]) ? 1 : 0;
     }
@@ -283,8 +283,7 @@ TEST_F(KinectWorldTest, PushedBoxMovesInBothCasters) {
     kinect.capture(caster, viewpoint, 0, 0.0, frame);
     double nearest = 1e9;
     for (std::size_t i = 0; i < frame.depth_m.size(); ++i) {
-      if (kinect.lastHits().surface_id[i] == box)
-        nearest = std::min<double>(nearest, frame.depth_m[i]);
+      if (kinect.lastSurfaceIds()[i] == box) nearest = std::min<double>(nearest, frame.depth_m[i]);
     }
     return nearest;
   };
