@@ -124,6 +124,13 @@ Kinect::Kinect(const KinectParams& params, const nav::CameraMount& mount, std::u
   }
   angle_tables_ = {angle_lateral_sigma_px_.data(), angle_grazing_keep_.data(),
                    angle_axial_factor_.data(), kAngleTableSize};
+  const float* gaussian = PixelRandom::gaussianQuantiles();
+  const double extreme_sample =
+      std::max(std::abs(gaussian[0]), std::abs(gaussian[PixelRandom::kGaussianLevels - 1]));
+  const double widest_sigma =
+      *std::max_element(angle_lateral_sigma_px_.begin(), angle_lateral_sigma_px_.end());
+  // roundToInt moves a pixel by at most |shift| + 1/2 rows; one more row covers float rounding.
+  max_shift_rows_ = static_cast<int>(std::ceil(widest_sigma * extreme_sample + 0.5)) + 1;
 
   const KinectFaults& f = params_.faults;
   constexpr float kNoCap = std::numeric_limits<float>::infinity();
@@ -193,20 +200,43 @@ void Kinect::prepareSunBlinding() {
   }
 }
 
-void Kinect::castAndPrepareRows(RayCaster& caster, int row_begin, int row_end, BandScratch& scratch,
-                                KinectFrameStats& stats) {
-  scratch.segments.clear();
+void Kinect::runBand(RayCaster& caster, std::uint64_t frame_index, int row_begin, int row_end,
+                     BandScratch& scratch, nav::DepthFrame& out, KinectFrameStats& stats) {
+  const int height = intrinsics_.height;
+  // The rows this band can take through passes 1 and 2 alone: pass 1 reads the depth of the rows
+  // above and below, pass 2 the terms of rows up to max_shift_rows_ away, and rows across a band
+  // boundary are another thread's. Image edges have no such neighbour.
+  const int source_first = row_begin == 0 ? 0 : std::min(row_begin + 1, row_end);
+  const int source_last = row_end == height ? height : row_end - 1;
+  const int fault_first = row_begin == 0 ? 0 : std::min(source_first + max_shift_rows_, row_end);
+  int source_done = source_first;
+  int fault_done = fault_first;
+  scratch.segments.clear();  // capture() may have used them for the sun-blinding query
   scratch.pixel.clear();
   scratch.sun_facing.clear();
-  // Strip by strip, so that a strip's rays, hits and terms are still in the cache for the next
-  // step: over whole bands, these row-local steps spent more time on memory than on arithmetic.
+  // Strip by strip, each pass as soon as the rows it reads are ready, so that what a pass reads
+  // was written a few strips before and is still in the cache: run image by image, the passes
+  // spent more time on memory than on arithmetic at VGA.
   for (int strip = row_begin; strip < row_end; strip += kStripRows) {
     const int strip_end = std::min(strip + kStripRows, row_end);
     castAndDescribeRows(caster, strip, strip_end, scratch);
     collectSunQueries(strip, strip_end, scratch);
     markProjectorShadows(strip, strip_end, scratch);
+    applySunlight(caster, scratch, stats);
+    const int source_ready = std::min(strip_end == height ? height : strip_end - 1, source_last);
+    if (source_ready > source_done) {
+      prepareSourceTermsForRows(source_done, source_ready);
+      source_done = source_ready;
+    }
+    const int fault_ready =
+        std::min(source_done == height ? height : source_done - max_shift_rows_, row_end);
+    if (fault_ready > fault_done) {
+      applyFaultsToRows(frame_index, fault_done, fault_ready, out, stats);
+      fault_done = fault_ready;
+    }
   }
-  applySunlight(caster, scratch, stats);
+  scratch.source_rows = {source_first, source_done};
+  scratch.fault_rows = {fault_first, fault_done};
 }
 
 void Kinect::castAndDescribeRows(RayCaster& caster, int row_begin, int row_end,
@@ -289,6 +319,9 @@ void Kinect::applySunlight(RayCaster& caster, BandScratch& scratch, KinectFrameS
     ++stats.sunlit;
     background_[i] = ambient + sun_irradiance * std::max(0.0f, scratch.sun_facing[k]);
   }
+  scratch.segments.clear();
+  scratch.pixel.clear();
+  scratch.sun_facing.clear();
 }
 
 void Kinect::markProjectorShadows(int row_begin, int row_end, BandScratch& scratch) {
@@ -390,14 +423,23 @@ void Kinect::capture(RayCaster& caster, const Eigen::Isometry3d& T_world_base,
   forEachBand(params_.threads, intrinsics_.height, [&](int band, int begin, int end) {
     auto& stats = band_stats_[static_cast<std::size_t>(band)];
     stats = {};
-    castAndPrepareRows(caster, begin, end, scratch_[static_cast<std::size_t>(band)], stats);
+    runBand(caster, frame_index, begin, end, scratch_[static_cast<std::size_t>(band)], out, stats);
   });
-  // The lateral noise reads the terms of neighbouring pixels, which may lie in another band.
-  forEachBand(params_.threads, intrinsics_.height,
-              [&](int, int begin, int end) { prepareSourceTermsForRows(begin, end); });
-  forEachBand(params_.threads, intrinsics_.height, [&](int band, int begin, int end) {
-    applyFaultsToRows(frame_index, begin, end, out, band_stats_[static_cast<std::size_t>(band)]);
-  });
+  if (params_.threads > 1) {
+    // The rows beside band boundaries, which read rows of the neighbouring band: pass 1 for all
+    // of them first, since pass 2 reads pass 1's terms across the boundary.
+    forEachBand(params_.threads, intrinsics_.height, [&](int band, int begin, int end) {
+      const BandScratch& scratch = scratch_[static_cast<std::size_t>(band)];
+      prepareSourceTermsForRows(begin, scratch.source_rows.first);
+      prepareSourceTermsForRows(scratch.source_rows.second, end);
+    });
+    forEachBand(params_.threads, intrinsics_.height, [&](int band, int begin, int end) {
+      const BandScratch& scratch = scratch_[static_cast<std::size_t>(band)];
+      auto& stats = band_stats_[static_cast<std::size_t>(band)];
+      applyFaultsToRows(frame_index, begin, scratch.fault_rows.first, out, stats);
+      applyFaultsToRows(frame_index, scratch.fault_rows.second, end, out, stats);
+    });
+  }
   stats_ = {};
   for (const auto& s : band_stats_) stats_ += s;
 }

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "nav/camera_mount.h"
@@ -103,9 +104,10 @@ class Kinect {
 
  private:
   struct BandScratch;
-  void castAndPrepareRows(RayCaster& caster, int row_begin, int row_end, BandScratch& scratch,
-                          KinectFrameStats& stats);
-  // The row-local steps of castAndPrepareRows, run strip by strip.
+  // Everything of a frame that a band of rows can do on its own (see runBand's comment).
+  void runBand(RayCaster& caster, std::uint64_t frame_index, int row_begin, int row_end,
+               BandScratch& scratch, nav::DepthFrame& out, KinectFrameStats& stats);
+  // The row-local steps of runBand, run strip by strip.
   void castAndDescribeRows(RayCaster& caster, int row_begin, int row_end, BandScratch& scratch);
   void collectSunQueries(int row_begin, int row_end, BandScratch& scratch) const;
   void markProjectorShadows(int row_begin, int row_end, BandScratch& scratch);
@@ -154,13 +156,19 @@ class Kinect {
     std::vector<std::int32_t> pixel;
     std::vector<float> sun_facing;        // cosine between each queried surface and the sun
     std::vector<float> projector_column;  // one row's projector columns
+    // The rows [first, second) the band took through pass 1 and through pass 2 on its own.
+    std::pair<int, int> source_rows{0, 0};
+    std::pair<int, int> fault_rows{0, 0};
   };
   std::vector<BandScratch> scratch_;
   // Functions of the incidence angle, tabulated over its cosine (see AngleTables).
   static constexpr int kAngleTableSize = 2048;
-  // Rows per strip of castAndPrepareRows: two ray tiles high; a VGA strip's arrays take about
-  // 300 KB, well inside a core's L2 cache.
+  // Rows per strip of runBand: two ray tiles high; a VGA strip's rays and hits take about 250 KB,
+  // well inside a core's L2 cache.
   static constexpr int kStripRows = 8;
+  // The most rows the lateral noise can move a pixel (with a margin), from the lateral sigma
+  // table and the Gaussian table's extreme quantile.
+  int max_shift_rows_ = 1;
   std::vector<float> angle_lateral_sigma_px_;
   std::vector<float> angle_grazing_keep_;
   std::vector<float> angle_axial_factor_;

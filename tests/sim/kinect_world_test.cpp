@@ -248,25 +248,39 @@ TEST_F(KinectWorldTest, LowSunSeenThroughAWindowBlindsTheImageAroundIt) {
   EXPECT_LT(dark, 0.01);
 }
 
-TEST_F(KinectWorldTest, FrameIsBitIdenticalWithOneAndTwoThreads) {
+TEST_F(KinectWorldTest, FrameIsBitIdenticalWhateverTheThreadCount) {
   EmbreeRayCaster caster(world_);
   const auto environment = makeKinectEnvironment(
       world_, loadLighting(kSource + "/scenarios/lighting/direct_sunlight.yaml"));
-  sensors::KinectParams one;
-  sensors::KinectParams two;
-  two.threads = 2;
-  sensors::Kinect a(one, robot_.kinect, 99), b(two, robot_.kinect, 99);
-  a.setEnvironment(environment);
-  b.setEnvironment(environment);
-  nav::DepthFrame fa, fb;
   const Eigen::Isometry3d pose = basePose(3.5, -0.6, 0.1);
-  a.capture(caster, pose, 17, 0.5, fa);
-  b.capture(caster, pose, 17, 0.5, fb);
-  ASSERT_EQ(fa.depth_m.size(), fb.depth_m.size());
-  EXPECT_EQ(0,
-            std::memcmp(fa.depth_m.data(), fb.depth_m.data(), fa.depth_m.size() * sizeof(float)));
-  EXPECT_EQ(a.lastStats().valid, b.lastStats().valid);
-  EXPECT_GT(a.lastStats().valid, a.lastStats().pixels / 3);
+  sensors::Kinect one(sensors::KinectParams{}, robot_.kinect, 99);
+  one.setEnvironment(environment);
+  nav::DepthFrame reference;
+  one.capture(caster, pose, 17, 0.5, reference);
+  EXPECT_GT(one.lastStats().valid, one.lastStats().pixels / 3);
+  EXPECT_GT(one.lastStats().sunlit, 0);
+  // Bands of uneven sizes, and at 64 threads bands narrower than the lateral noise's reach, so
+  // that the rows beside band boundaries take the deferred path.
+  for (const int threads : {2, 3, 7, 64}) {
+    SCOPED_TRACE(threads);
+    sensors::KinectParams params;
+    params.threads = threads;
+    sensors::Kinect many(params, robot_.kinect, 99);
+    many.setEnvironment(environment);
+    nav::DepthFrame frame;
+    many.capture(caster, pose, 17, 0.5, frame);
+    ASSERT_EQ(reference.depth_m.size(), frame.depth_m.size());
+    EXPECT_EQ(0, std::memcmp(reference.depth_m.data(), frame.depth_m.data(),
+                             frame.depth_m.size() * sizeof(float)));
+    const auto& a = one.lastStats();
+    const auto& b = many.lastStats();
+    EXPECT_EQ(a.valid, b.valid);
+    EXPECT_EQ(a.no_surface, b.no_surface);
+    EXPECT_EQ(a.projector_shadow, b.projector_shadow);
+    EXPECT_EQ(a.dropped, b.dropped);
+    EXPECT_EQ(a.out_of_range, b.out_of_range);
+    EXPECT_EQ(a.sunlit, b.sunlit);
+  }
 }
 
 TEST_F(KinectWorldTest, PushedBoxMovesInBothCasters) {
