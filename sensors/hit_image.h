@@ -7,8 +7,8 @@
 
 namespace corridor::sensors {
 
-/// What each pixel's ray met first, over a whole image as arrays (one entry per pixel,
-/// row-major): the layout a ray packet is read out into and the pixel passes vectorise over.
+/// What each pixel's ray met first, over an image or a strip of its rows, as arrays (one entry per
+/// pixel, row-major): the layout a ray packet is read out into and the pixel passes vectorise over.
 struct HitImage {
   /// Distance along the unit direction; infinity for a miss.
   std::vector<float> distance_m;

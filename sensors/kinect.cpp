@@ -162,6 +162,7 @@ void Kinect::setEnvironment(const KinectEnvironment& environment) {
   reflectance_by_surface_ = environment_.reflectance;
   reflectance_by_surface_.push_back(0.5f);  // misses and surfaces without a value
   sun_direction_world_ = environment_.lighting.sunDirection();
+  sun_windows_ = WindowsTowards(environment_.windows, sun_direction_world_);
 }
 
 double Kinect::axialSigma(double z_m, double incidence_rad) {
@@ -214,6 +215,7 @@ void Kinect::runBand(RayCaster& caster, std::uint64_t frame_index, int row_begin
   scratch.segments.clear();  // capture() may have used them for the sun-blinding query
   scratch.pixel.clear();
   scratch.sun_facing.clear();
+  scratch.sun_answered = 0;
   // Strip by strip, each pass as soon as the rows it reads are ready, so that what a pass reads
   // was written a few strips before and is still in the cache: run image by image, the passes
   // spent more time on memory than on arithmetic at VGA.
@@ -222,8 +224,13 @@ void Kinect::runBand(RayCaster& caster, std::uint64_t frame_index, int row_begin
     castAndDescribeRows(caster, strip, strip_end, scratch);
     collectSunQueries(strip, strip_end, scratch);
     markProjectorShadows(strip, strip_end, scratch);
-    applySunlight(caster, scratch, stats);
-    const int source_ready = std::min(strip_end == height ? height : strip_end - 1, source_last);
+    applySunlight(caster, strip_end == row_end, scratch, stats);
+    // Pass 1 reads the background, which waits for the pixel's sun query to be answered.
+    const int unanswered_row = scratch.sun_answered < scratch.pixel.size()
+                                   ? scratch.pixel[scratch.sun_answered] / intrinsics_.width
+                                   : height;
+    const int source_ready =
+        std::min({strip_end == height ? height : strip_end - 1, source_last, unanswered_row});
     if (source_ready > source_done) {
       prepareSourceTermsForRows(source_done, source_ready);
       source_done = source_ready;
@@ -292,36 +299,39 @@ void Kinect::collectSunQueries(int row_begin, int row_end, BandScratch& scratch)
     const Eigen::Vector3f direction(rays.x[k], rays.y[k], rays.z[k]);
     const Eigen::Vector3f point = origin + hits.distance_m[k] * direction;
     const Eigen::Vector3d start = (point + kSurfaceOffsetM * normal).cast<double>();
-    for (const auto& window : environment_.windows) {
-      Eigen::Vector3d at;
-      if (window.crossing(start, sun_direction_world_, at)) {
-        scratch.segments.push_back({start.cast<float>(), at.cast<float>()});
-        scratch.pixel.push_back(static_cast<std::int32_t>(begin + k));
-        scratch.sun_facing.push_back(hits.normal_x[k] * sun_direction.x() +
-                                     hits.normal_y[k] * sun_direction.y() +
-                                     hits.normal_z[k] * sun_direction.z());
-        break;
-      }
-    }
+    Eigen::Vector3d at;
+    if (!sun_windows_.firstCrossing(start, at)) continue;
+    scratch.segments.push_back({start.cast<float>(), at.cast<float>()});
+    scratch.pixel.push_back(static_cast<std::int32_t>(begin + k));
+    scratch.sun_facing.push_back(hits.normal_x[k] * sun_direction.x() +
+                                 hits.normal_y[k] * sun_direction.y() +
+                                 hits.normal_z[k] * sun_direction.z());
   }
 }
 
-void Kinect::applySunlight(RayCaster& caster, BandScratch& scratch, KinectFrameStats& stats) {
-  if (scratch.segments.empty()) return;
-  caster.occluded(scratch.segments, scratch.blocked);
+void Kinect::applySunlight(RayCaster& caster, bool last_strip, BandScratch& scratch,
+                           KinectFrameStats& stats) {
+  // The band's queries go to the caster in whole batches until its last strip, so that each is
+  // answered beside the same others whatever the strips (see RayCaster::occlusionBatch).
+  const auto batch = static_cast<std::size_t>(std::max(1, caster.occlusionBatch()));
+  const std::size_t pending = scratch.segments.size() - scratch.sun_answered;
+  const std::size_t count = last_strip ? pending : pending - pending % batch;
+  if (count == 0) return;
+  const std::size_t first = scratch.sun_answered;
+  scratch.sun_batch.assign(scratch.segments.begin() + static_cast<std::ptrdiff_t>(first),
+                           scratch.segments.begin() + static_cast<std::ptrdiff_t>(first + count));
+  caster.occluded(scratch.sun_batch, scratch.blocked);
   const Lighting& light = environment_.lighting;
   const auto ambient = static_cast<float>(light.ambient_irradiance_w_m2);
   const auto sun_irradiance = static_cast<float>(light.sun_irradiance_w_m2);
-  for (std::size_t k = 0; k < scratch.segments.size(); ++k) {
+  for (std::size_t k = 0; k < count; ++k) {
     if (scratch.blocked[k] != 0) continue;
-    const auto i = static_cast<std::size_t>(scratch.pixel[k]);
+    const auto i = static_cast<std::size_t>(scratch.pixel[first + k]);
     sunlit_[i] = 1;
     ++stats.sunlit;
-    background_[i] = ambient + sun_irradiance * std::max(0.0f, scratch.sun_facing[k]);
+    background_[i] = ambient + sun_irradiance * std::max(0.0f, scratch.sun_facing[first + k]);
   }
-  scratch.segments.clear();
-  scratch.pixel.clear();
-  scratch.sun_facing.clear();
+  scratch.sun_answered = first + count;
 }
 
 void Kinect::markProjectorShadows(int row_begin, int row_end, BandScratch& scratch) {

@@ -111,7 +111,8 @@ class Kinect {
   void castAndDescribeRows(RayCaster& caster, int row_begin, int row_end, BandScratch& scratch);
   void collectSunQueries(int row_begin, int row_end, BandScratch& scratch) const;
   void markProjectorShadows(int row_begin, int row_end, BandScratch& scratch);
-  void applySunlight(RayCaster& caster, BandScratch& scratch, KinectFrameStats& stats);
+  void applySunlight(RayCaster& caster, bool last_strip, BandScratch& scratch,
+                     KinectFrameStats& stats);
   void prepareSourceTermsForRows(int row_begin, int row_end);
   void applyFaultsToRows(std::uint64_t frame_index, int row_begin, int row_end,
                          nav::DepthFrame& out, KinectFrameStats& stats) const;
@@ -126,6 +127,7 @@ class Kinect {
   KinectEnvironment environment_;
   std::vector<float> reflectance_by_surface_{0.5f};  // environment_'s, then 0.5 for the rest
   Eigen::Vector3d sun_direction_world_ = Eigen::Vector3d::UnitZ();
+  WindowsTowards sun_windows_;  // environment_'s windows, towards the sun
 
   // Per-frame working state, reused from frame to frame.
   Eigen::Isometry3d T_world_camera_ = Eigen::Isometry3d::Identity();
@@ -155,6 +157,8 @@ class Kinect {
     std::vector<std::uint8_t> blocked;
     std::vector<std::int32_t> pixel;
     std::vector<float> sun_facing;        // cosine between each queried surface and the sun
+    std::size_t sun_answered = 0;         // queries answered so far (a prefix)
+    std::vector<Segment> sun_batch;       // the next queries to answer
     std::vector<float> projector_column;  // one row's projector columns
     // The rows [first, second) the band took through pass 1 and through pass 2 on its own.
     std::pair<int, int> source_rows{0, 0};

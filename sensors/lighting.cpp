@@ -43,4 +43,33 @@ bool WindowOpening::crossing(const Eigen::Vector3d& point, const Eigen::Vector3d
   return a >= 0.0 && a <= 1.0 && b >= 0.0 && b <= 1.0;
 }
 
+WindowsTowards::WindowsTowards(const std::vector<WindowOpening>& windows,
+                               const Eigen::Vector3d& direction)
+    : direction_(direction) {
+  for (const WindowOpening& window : windows) {
+    const double towards = direction.dot(window.outward);
+    if (towards <= 1e-9) continue;  // crossing() refuses such a window for every point
+    // With t = (corner - p) . outward / towards, (p + t direction - corner) . edge is
+    // (p - corner) . (edge - (direction . edge / towards) outward).
+    auto gradient = [&](const Eigen::Vector3d& edge) -> Eigen::Vector3d {
+      return (edge - (direction.dot(edge) / towards) * window.outward) / edge.squaredNorm();
+    };
+    facing_.push_back({window, gradient(window.edge_a), gradient(window.edge_b)});
+  }
+}
+
+bool WindowsTowards::firstCrossing(const Eigen::Vector3d& point, Eigen::Vector3d& at) const {
+  // The linear forms differ from crossing()'s quotients by rounding only (about 1e-14 for points
+  // within tens of metres), so a margin of 1e-9 never rejects a window crossing() takes.
+  constexpr double kMargin = 1e-9;
+  for (const Facing& f : facing_) {
+    const Eigen::Vector3d offset = point - f.window.corner;
+    const double a = offset.dot(f.gradient_a);
+    const double b = offset.dot(f.gradient_b);
+    if (a < -kMargin || a > 1.0 + kMargin || b < -kMargin || b > 1.0 + kMargin) continue;
+    if (f.window.crossing(point, direction_, at)) return true;
+  }
+  return false;
+}
+
 }  // namespace corridor::sensors

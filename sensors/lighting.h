@@ -34,4 +34,27 @@ struct WindowOpening {
                               Eigen::Vector3d& at) const;
 };
 
+/// The windows through which one fixed direction (the sun's) leaves, in their given order, for the
+/// many points of a frame: a point whose ray surely misses an opening is rejected with two dot
+/// products, and only the others go through crossing(), whose answers these are.
+class WindowsTowards {
+ public:
+  WindowsTowards() = default;
+  WindowsTowards(const std::vector<WindowOpening>& windows, const Eigen::Vector3d& direction);
+
+  /// Whether the ray from `point` along the direction passes through an opening, as crossing()
+  /// decides, and where it crosses the first such window (`at`).
+  bool firstCrossing(const Eigen::Vector3d& point, Eigen::Vector3d& at) const;
+
+ private:
+  // crossing()'s a and b are linear in the point: (point - corner) . gradient.
+  struct Facing {
+    WindowOpening window;
+    Eigen::Vector3d gradient_a;
+    Eigen::Vector3d gradient_b;
+  };
+  Eigen::Vector3d direction_ = Eigen::Vector3d::UnitZ();
+  std::vector<Facing> facing_;
+};
+
 }  // namespace corridor::sensors

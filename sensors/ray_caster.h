@@ -36,6 +36,11 @@ class RayCaster {
   /// (`blocked` is resized). Safe to call concurrently once sync() has returned.
   virtual void occluded(const std::vector<Segment>& segments,
                         std::vector<std::uint8_t>& blocked) = 0;
+
+  /// How many consecutive segments of an occluded() call the caster decides together (a ray
+  /// packet): a segment that grazes a surface may be decided differently beside other segments,
+  /// so callers that split a list into calls split it at multiples of this to keep the answers.
+  [[nodiscard]] virtual int occlusionBatch() const { return 1; }
 };
 
 }  // namespace corridor::sensors

@@ -5,8 +5,8 @@
 
 namespace corridor::sensors {
 
-/// Unit ray directions of a whole image as three arrays (one entry per pixel, row-major), the
-/// layout ray packets and vectorised loops read without shuffling.
+/// Unit ray directions of an image or a strip of its rows, as three arrays (one entry per pixel,
+/// row-major): the layout ray packets and vectorised loops read without shuffling.
 struct RayDirections {
   std::vector<float> x;
   std::vector<float> y;

@@ -18,7 +18,8 @@ const std::string kSourceDir = CORRIDOR_SOURCE_DIR;
 enum class Caster { kEmbree, kBullet };
 
 void BM_KinectFrame(benchmark::State& state, Caster which,
-                    corridor::sensors::KinectResolution resolution, int threads, bool faults) {
+                    corridor::sensors::KinectResolution resolution, int threads, bool faults,
+                    const char* lighting = "daylight") {
   using namespace corridor;
   sim::World world(sim::loadWorldSpec(kSourceDir + "/worlds/paper_corridor.yaml"));
   const auto robot = sim::loadRobotSpec(kSourceDir + "/worlds/robots/pioneer2at.yaml");
@@ -35,7 +36,7 @@ void BM_KinectFrame(benchmark::State& state, Caster which,
     params.faults = sensors::KinectFaults{false, false, false, false, false, false, false, false};
   sensors::Kinect kinect(params, robot.kinect, 1);
   kinect.setEnvironment(sim::makeKinectEnvironment(
-      world, sim::loadLighting(kSourceDir + "/scenarios/lighting/daylight.yaml")));
+      world, sim::loadLighting(kSourceDir + "/scenarios/lighting/" + lighting + ".yaml")));
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.translation() = Eigen::Vector3d(3.5, -0.6, 0.0);
   nav::DepthFrame frame;
@@ -45,6 +46,8 @@ void BM_KinectFrame(benchmark::State& state, Caster which,
     benchmark::DoNotOptimize(frame.depth_m.data());
   }
   state.counters["valid_fraction"] = 1.0 - kinect.lastStats().dropoutFraction();
+  state.counters["sunlit_fraction"] = static_cast<double>(kinect.lastStats().sunlit) /
+                                      static_cast<double>(kinect.lastStats().pixels);
 }
 
 using corridor::sensors::KinectResolution;
@@ -58,6 +61,11 @@ BENCHMARK_CAPTURE(BM_KinectFrame, embree / vga_mt, Caster::kEmbree, KinectResolu
 // not a branch), so this shows that a frame costs the same whichever faults are on.
 BENCHMARK_CAPTURE(BM_KinectFrame, embree / vga_faults_off, Caster::kEmbree, KinectResolution::kVga,
                   1, false)
+    ->Unit(benchmark::kMillisecond);
+// Noon sun through the windows onto the floor in view: every surface point facing the sun gets a
+// visibility ray towards it.
+BENCHMARK_CAPTURE(BM_KinectFrame, embree / vga_direct_sun, Caster::kEmbree, KinectResolution::kVga,
+                  1, true, "direct_sunlight")
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_KinectFrame, bullet / vga, Caster::kBullet, KinectResolution::kVga, 1, true)
     ->Unit(benchmark::kMillisecond);
