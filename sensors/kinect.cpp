@@ -176,7 +176,7 @@ double Kinect::quantisationStep(double z_m) const {
          (params_.disparity_focal_px * std::abs(params_.projector_offset_x_m));
 }
 
-void Kinect::prepareSunBlinding() {
+void Kinect::prepareSunBlinding(RayCaster& caster) {
   sun_blinding_ = false;
   const Lighting& light = environment_.lighting;
   if (!params_.faults.light || !light.sun || light.sun_irradiance_w_m2 <= 0.0) return;
@@ -191,14 +191,14 @@ void Kinect::prepareSunBlinding() {
     return;
   }
   const Eigen::Vector3d origin = T_world_camera_.translation();
-  for (const auto& window : environment_.windows) {
-    Eigen::Vector3d at;
-    if (window.crossing(origin, sun_direction_world_, at)) {
-      sun_blinding_ = true;  // checked against occluders by the caller
-      sun_direction_camera_ = s_cam.cast<float>();
-      return;
-    }
-  }
+  Eigen::Vector3d at;
+  if (!sun_windows_.firstCrossing(origin, at)) return;
+  // The sun is seen only if nothing stands between the camera and the window.
+  std::vector<Segment>& query = scratch_[0].segments;  // runBand clears it before its own queries
+  query.assign(1, {origin.cast<float>(), at.cast<float>()});
+  caster.occluded(query, scratch_[0].blocked);
+  sun_blinding_ = scratch_[0].blocked[0] == 0;
+  sun_direction_camera_ = s_cam.cast<float>();
 }
 
 void Kinect::runBand(RayCaster& caster, std::uint64_t frame_index, int row_begin, int row_end,
@@ -416,17 +416,7 @@ void Kinect::capture(RayCaster& caster, const Eigen::Isometry3d& T_world_base,
                      std::uint64_t frame_index, double stamp_s, nav::DepthFrame& out) {
   T_world_camera_ = T_world_base * mount_.T_base_camera();
   caster.sync();
-  prepareSunBlinding();
-  if (sun_blinding_) {
-    // The sun is seen only if nothing stands between the camera and the window.
-    Eigen::Vector3d at;
-    for (const auto& window : environment_.windows) {
-      if (window.crossing(T_world_camera_.translation(), sun_direction_world_, at)) break;
-    }
-    scratch_[0].segments.assign(1, {T_world_camera_.translation().cast<float>(), at.cast<float>()});
-    caster.occluded(scratch_[0].segments, scratch_[0].blocked);
-    sun_blinding_ = scratch_[0].blocked[0] == 0;
-  }
+  prepareSunBlinding(caster);
   out.intrinsics = intrinsics_;
   out.stamp_s = stamp_s;
   out.depth_m.resize(surface_id_.size());

@@ -116,7 +116,8 @@ class Kinect {
   void prepareSourceTermsForRows(int row_begin, int row_end);
   void applyFaultsToRows(std::uint64_t frame_index, int row_begin, int row_end,
                          nav::DepthFrame& out, KinectFrameStats& stats) const;
-  void prepareSunBlinding();
+  // Whether the sun, seen through a window and unblocked, blinds this frame.
+  void prepareSunBlinding(RayCaster& caster);
   // The unit ray of pixel (u, v) in the optical frame, as cameraRaysForRows makes it.
   [[nodiscard]] Eigen::Vector3f cameraRay(int u, int v) const;
 
