@@ -17,11 +17,18 @@ constexpr float kSurfaceOffsetM = 1e-3f;
 // The Nguyen angle terms blow up at 90 deg; the model was fitted up to about 80 deg.
 constexpr double kMaxModelAngleRad = 85.0 * kDegToRad;
 
-// Runs fn(band, row_begin, row_end) over `threads` bands of rows; bands are contiguous and fixed
-// by the row count alone, so the work each pixel gets does not depend on scheduling.
+// Runs fn(band, row_begin, row_end) over `threads` bands of rows. Bands are contiguous, fixed by
+// the row count alone, and made of whole strips of `strip_rows` rows counted from the image's top,
+// so that every strip is the same rows whatever the thread count: the caster sees the same ray
+// packets and the same batches of visibility queries, which is what keeps a frame bit-identical
+// (Embree may decide a grazing ray differently beside other rays of its packet).
 template <typename Fn>
-void forEachBand(int threads, int height, Fn&& fn) {
-  const int bands = std::clamp(threads, 1, height);
+void forEachBand(int threads, int height, int strip_rows, Fn&& fn) {
+  const int strips = (height + strip_rows - 1) / strip_rows;
+  const int bands = std::clamp(threads, 1, std::max(strips, 1));
+  const auto first_row = [=](int band) {
+    return std::min(band * strips / bands * strip_rows, height);
+  };
   if (bands == 1) {
     fn(0, 0, height);
     return;
@@ -29,10 +36,9 @@ void forEachBand(int threads, int height, Fn&& fn) {
   std::vector<std::thread> workers;
   workers.reserve(static_cast<std::size_t>(bands - 1));
   for (int b = 1; b < bands; ++b) {
-    workers.emplace_back(
-        [&fn, b, bands, height] { fn(b, b * height / bands, (b + 1) * height / bands); });
+    workers.emplace_back([&fn, &first_row, b] { fn(b, first_row(b), first_row(b + 1)); });
   }
-  fn(0, 0, height / bands);
+  fn(0, 0, first_row(1));
   for (auto& w : workers) w.join();
 }
 
@@ -212,10 +218,6 @@ void Kinect::runBand(RayCaster& caster, std::uint64_t frame_index, int row_begin
   const int fault_first = row_begin == 0 ? 0 : std::min(source_first + max_shift_rows_, row_end);
   int source_done = source_first;
   int fault_done = fault_first;
-  scratch.segments.clear();  // capture() may have used them for the sun-blinding query
-  scratch.pixel.clear();
-  scratch.sun_facing.clear();
-  scratch.sun_answered = 0;
   // Strip by strip, each pass as soon as the rows it reads are ready, so that what a pass reads
   // was written a few strips before and is still in the cache: run image by image, the passes
   // spent more time on memory than on arithmetic at VGA.
@@ -224,13 +226,8 @@ void Kinect::runBand(RayCaster& caster, std::uint64_t frame_index, int row_begin
     castAndDescribeRows(caster, strip, strip_end, scratch);
     collectSunQueries(strip, strip_end, scratch);
     markProjectorShadows(strip, strip_end, scratch);
-    applySunlight(caster, strip_end == row_end, scratch, stats);
-    // Pass 1 reads the background, which waits for the pixel's sun query to be answered.
-    const int unanswered_row = scratch.sun_answered < scratch.pixel.size()
-                                   ? scratch.pixel[scratch.sun_answered] / intrinsics_.width
-                                   : height;
-    const int source_ready =
-        std::min({strip_end == height ? height : strip_end - 1, source_last, unanswered_row});
+    applySunlight(caster, scratch, stats);
+    const int source_ready = std::min(strip_end == height ? height : strip_end - 1, source_last);
     if (source_ready > source_done) {
       prepareSourceTermsForRows(source_done, source_ready);
       source_done = source_ready;
@@ -284,6 +281,9 @@ void Kinect::castAndDescribeRows(RayCaster& caster, int row_begin, int row_end,
 }
 
 void Kinect::collectSunQueries(int row_begin, int row_end, BandScratch& scratch) const {
+  scratch.segments.clear();
+  scratch.pixel.clear();
+  scratch.sun_facing.clear();
   const Lighting& light = environment_.lighting;
   if (!(params_.faults.light && light.sun && light.sun_irradiance_w_m2 > 0.0)) return;
   const Eigen::Vector3f origin = T_world_camera_.translation().cast<float>();
@@ -309,29 +309,21 @@ void Kinect::collectSunQueries(int row_begin, int row_end, BandScratch& scratch)
   }
 }
 
-void Kinect::applySunlight(RayCaster& caster, bool last_strip, BandScratch& scratch,
-                           KinectFrameStats& stats) {
-  // The band's queries go to the caster in whole batches until its last strip, so that each is
-  // answered beside the same others whatever the strips (see RayCaster::occlusionBatch).
-  const auto batch = static_cast<std::size_t>(std::max(1, caster.occlusionBatch()));
-  const std::size_t pending = scratch.segments.size() - scratch.sun_answered;
-  const std::size_t count = last_strip ? pending : pending - pending % batch;
-  if (count == 0) return;
-  const std::size_t first = scratch.sun_answered;
-  scratch.sun_batch.assign(scratch.segments.begin() + static_cast<std::ptrdiff_t>(first),
-                           scratch.segments.begin() + static_cast<std::ptrdiff_t>(first + count));
-  caster.occluded(scratch.sun_batch, scratch.blocked);
+void Kinect::applySunlight(RayCaster& caster, BandScratch& scratch, KinectFrameStats& stats) {
+  // The strip's queries go to the caster in one call, so that each is answered beside the same
+  // others whatever the thread count (see forEachBand).
+  if (scratch.segments.empty()) return;
+  caster.occluded(scratch.segments, scratch.blocked);
   const Lighting& light = environment_.lighting;
   const auto ambient = static_cast<float>(light.ambient_irradiance_w_m2);
   const auto sun_irradiance = static_cast<float>(light.sun_irradiance_w_m2);
-  for (std::size_t k = 0; k < count; ++k) {
+  for (std::size_t k = 0; k < scratch.segments.size(); ++k) {
     if (scratch.blocked[k] != 0) continue;
-    const auto i = static_cast<std::size_t>(scratch.pixel[first + k]);
+    const auto i = static_cast<std::size_t>(scratch.pixel[k]);
     sunlit_[i] = 1;
     ++stats.sunlit;
-    background_[i] = ambient + sun_irradiance * std::max(0.0f, scratch.sun_facing[first + k]);
+    background_[i] = ambient + sun_irradiance * std::max(0.0f, scratch.sun_facing[k]);
   }
-  scratch.sun_answered = first + count;
 }
 
 void Kinect::markProjectorShadows(int row_begin, int row_end, BandScratch& scratch) {
@@ -420,7 +412,7 @@ void Kinect::capture(RayCaster& caster, const Eigen::Isometry3d& T_world_base,
   out.intrinsics = intrinsics_;
   out.stamp_s = stamp_s;
   out.depth_m.resize(surface_id_.size());
-  forEachBand(params_.threads, intrinsics_.height, [&](int band, int begin, int end) {
+  forEachBand(params_.threads, intrinsics_.height, kStripRows, [&](int band, int begin, int end) {
     auto& stats = band_stats_[static_cast<std::size_t>(band)];
     stats = {};
     runBand(caster, frame_index, begin, end, scratch_[static_cast<std::size_t>(band)], out, stats);
@@ -428,12 +420,12 @@ void Kinect::capture(RayCaster& caster, const Eigen::Isometry3d& T_world_base,
   if (params_.threads > 1) {
     // The rows beside band boundaries, which read rows of the neighbouring band: pass 1 for all
     // of them first, since pass 2 reads pass 1's terms across the boundary.
-    forEachBand(params_.threads, intrinsics_.height, [&](int band, int begin, int end) {
+    forEachBand(params_.threads, intrinsics_.height, kStripRows, [&](int band, int begin, int end) {
       const BandScratch& scratch = scratch_[static_cast<std::size_t>(band)];
       prepareSourceTermsForRows(begin, scratch.source_rows.first);
       prepareSourceTermsForRows(scratch.source_rows.second, end);
     });
-    forEachBand(params_.threads, intrinsics_.height, [&](int band, int begin, int end) {
+    forEachBand(params_.threads, intrinsics_.height, kStripRows, [&](int band, int begin, int end) {
       const BandScratch& scratch = scratch_[static_cast<std::size_t>(band)];
       auto& stats = band_stats_[static_cast<std::size_t>(band)];
       applyFaultsToRows(frame_index, begin, scratch.fault_rows.first, out, stats);

@@ -111,8 +111,7 @@ class Kinect {
   void castAndDescribeRows(RayCaster& caster, int row_begin, int row_end, BandScratch& scratch);
   void collectSunQueries(int row_begin, int row_end, BandScratch& scratch) const;
   void markProjectorShadows(int row_begin, int row_end, BandScratch& scratch);
-  void applySunlight(RayCaster& caster, bool last_strip, BandScratch& scratch,
-                     KinectFrameStats& stats);
+  void applySunlight(RayCaster& caster, BandScratch& scratch, KinectFrameStats& stats);
   void prepareSourceTermsForRows(int row_begin, int row_end);
   void applyFaultsToRows(std::uint64_t frame_index, int row_begin, int row_end,
                          nav::DepthFrame& out, KinectFrameStats& stats) const;
@@ -149,17 +148,15 @@ class Kinect {
   std::vector<float> source_keep_;  // probability of keeping its depth; negative: in shadow
   std::vector<float> source_noise_sigma_m_;  // axial sigma, raised where the contrast is low
   // One band's working state: the current strip's rays and hits (strip-local, reused strip after
-  // strip, so they stay in the cache) and the band's sun-visibility queries.
+  // strip, so they stay in the cache) and the strip's sun-visibility queries.
   struct BandScratch {
     RayDirections camera_rays;
     RayDirections world_rays;
     HitImage hits;
-    std::vector<Segment> segments;
-    std::vector<std::uint8_t> blocked;
-    std::vector<std::int32_t> pixel;
+    std::vector<Segment> segments;        // from each queried surface point towards the sun
+    std::vector<std::uint8_t> blocked;    // the caster's answers
+    std::vector<std::int32_t> pixel;      // the pixel of each query
     std::vector<float> sun_facing;        // cosine between each queried surface and the sun
-    std::size_t sun_answered = 0;         // queries answered so far (a prefix)
-    std::vector<Segment> sun_batch;       // the next queries to answer
     std::vector<float> projector_column;  // one row's projector columns
     // The rows [first, second) the band took through pass 1 and through pass 2 on its own.
     std::pair<int, int> source_rows{0, 0};

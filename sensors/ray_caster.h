@@ -17,7 +17,9 @@ struct Segment {
 
 /// Casts rays into a static-plus-boxes scene. Implementations live in sim/ (they know the world);
 /// the Kinect model uses only this interface. Whole images and batches go through one virtual call
-/// each, so no per-ray dispatch sits on the hot path.
+/// each, so no per-ray dispatch sits on the hot path. A caster may decide a ray that grazes a
+/// surface differently beside the other rays of its call (Embree traces rays in packets), so a
+/// caller that wants reproducible answers groups rays into calls the same way every time.
 class RayCaster {
  public:
   virtual ~RayCaster() = default;
@@ -36,11 +38,6 @@ class RayCaster {
   /// (`blocked` is resized). Safe to call concurrently once sync() has returned.
   virtual void occluded(const std::vector<Segment>& segments,
                         std::vector<std::uint8_t>& blocked) = 0;
-
-  /// How many consecutive segments of an occluded() call the caster decides together (a ray
-  /// packet): a segment that grazes a surface may be decided differently beside other segments,
-  /// so callers that split a list into calls split it at multiples of this to keep the answers.
-  [[nodiscard]] virtual int occlusionBatch() const { return 1; }
 };
 
 }  // namespace corridor::sensors

@@ -266,8 +266,6 @@ void EmbreeRayCaster::castRows(const Eigen::Vector3f& origin,
   }
 }
 
-int EmbreeRayCaster::occlusionBatch() const { return kLanes; }
-
 void EmbreeRayCaster::occluded(const std::vector<sensors::Segment>& segments,
                                std::vector<std::uint8_t>& blocked) {
   blocked.resize(segments.size());

@@ -24,7 +24,6 @@ class EmbreeRayCaster final : public sensors::RayCaster {
                 sensors::HitImage& hits) override;
   void occluded(const std::vector<sensors::Segment>& segments,
                 std::vector<std::uint8_t>& blocked) override;
-  [[nodiscard]] int occlusionBatch() const override;
 
  private:
   struct Impl;

@@ -4,8 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <mutex>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "sensors/kinect.h"
 #include "sim/bullet_ray_caster.h"
@@ -246,6 +248,77 @@ TEST_F(KinectWorldTest, LowSunSeenThroughAWindowBlindsTheImageAroundIt) {
   EXPECT_NEAR(blinded, expected, 0.03);
   EXPECT_GT(blinded, 0.2);
   EXPECT_LT(dark, 0.01);
+}
+
+// Passes every call on to a real caster and keeps what each call asked, to check that the Kinect
+// groups its rays into calls the same way whatever its thread count.
+class RecordingCaster : public sensors::RayCaster {
+ public:
+  explicit RecordingCaster(sensors::RayCaster& inner) : inner_(inner) {}
+  void sync() override { inner_.sync(); }
+  void castRows(const Eigen::Vector3f& origin, const sensors::RayDirections& directions, int width,
+                sensors::HitImage& hits) override {
+    std::vector<float> call{origin.x(), origin.y(), origin.z(), static_cast<float>(width)};
+    call.insert(call.end(), directions.x.begin(), directions.x.end());
+    call.insert(call.end(), directions.y.begin(), directions.y.end());
+    call.insert(call.end(), directions.z.begin(), directions.z.end());
+    record(std::move(call));
+    inner_.castRows(origin, directions, width, hits);
+  }
+  void occluded(const std::vector<sensors::Segment>& segments,
+                std::vector<std::uint8_t>& blocked) override {
+    std::vector<float> call{-1.0f};  // tells these calls from castRows's
+    for (const auto& s : segments)
+      call.insert(call.end(), {s.from.x(), s.from.y(), s.from.z(), s.to.x(), s.to.y(), s.to.z()});
+    record(std::move(call));
+    inner_.occluded(segments, blocked);
+  }
+  // The calls so far in a fixed order (bands run concurrently, so arrival order is not).
+  std::vector<std::vector<float>> sortedCalls() {
+    std::vector<std::vector<float>> calls = calls_;
+    std::sort(calls.begin(), calls.end());
+    return calls;
+  }
+
+ private:
+  void record(std::vector<float> call) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    calls_.push_back(std::move(call));
+  }
+  sensors::RayCaster& inner_;
+  std::mutex mutex_;
+  std::vector<std::vector<float>> calls_;
+};
+
+// The bit-identity below holds only if the caster is asked the same questions in the same groups:
+// a packet tracer's answer for a grazing ray may depend on its packet-mates, so a frame cast in
+// other groups may differ in a few pixels, which a single frame rarely shows.
+TEST_F(KinectWorldTest, CasterCallsAreTheSameWhateverTheThreadCount) {
+  EmbreeRayCaster embree(world_);
+  const auto environment = makeKinectEnvironment(
+      world_, loadLighting(kSource + "/scenarios/lighting/direct_sunlight.yaml"));
+  const Eigen::Isometry3d pose = basePose(3.5, -0.6, 0.1);
+  auto calls = [&](int threads) {
+    RecordingCaster caster(embree);
+    sensors::KinectParams params;
+    params.threads = threads;
+    sensors::Kinect kinect(params, robot_.kinect, 99);
+    kinect.setEnvironment(environment);
+    nav::DepthFrame frame;
+    kinect.capture(caster, pose, 17, 0.5, frame);
+    EXPECT_GT(kinect.lastStats().sunlit, 0);
+    return caster.sortedCalls();
+  };
+  const auto reference = calls(1);
+  const auto occlusion_calls = std::count_if(reference.begin(), reference.end(),
+                                             [](const auto& c) { return c.front() == -1.0f; });
+  EXPECT_GT(occlusion_calls, 1);
+  for (const int threads : {2, 3, 7, 64}) {
+    SCOPED_TRACE(threads);
+    const auto many = calls(threads);
+    EXPECT_EQ(reference.size(), many.size());
+    EXPECT_TRUE(reference == many);
+  }
 }
 
 TEST_F(KinectWorldTest, FrameIsBitIdenticalWhateverTheThreadCount) {
