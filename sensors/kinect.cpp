@@ -286,22 +286,56 @@ void Kinect::collectSunQueries(int row_begin, int row_end, BandScratch& scratch)
   scratch.sun_facing.clear();
   const Lighting& light = environment_.lighting;
   if (!(params_.faults.light && light.sun && light.sun_irradiance_w_m2 > 0.0)) return;
-  const Eigen::Vector3f origin = T_world_camera_.translation().cast<float>();
   const Eigen::Vector3f sun_direction = sun_direction_world_.cast<float>();
   const std::size_t begin = static_cast<std::size_t>(row_begin) * intrinsics_.width;
   const std::size_t count = static_cast<std::size_t>(row_end - row_begin) * intrinsics_.width;
   const HitImage& hits = scratch.hits;
   const RayDirections& rays = scratch.world_rays;
+  // The surface points facing the sun, just off their surface, in pixel order.
+  SunFacingImages images;
+  images.distance_m = hits.distance_m.data();
+  images.normal_x = hits.normal_x.data();
+  images.normal_y = hits.normal_y.data();
+  images.normal_z = hits.normal_z.data();
+  images.surface_id = hits.surface_id.data();
+  images.ray_x = rays.x.data();
+  images.ray_y = rays.y.data();
+  images.ray_z = rays.z.data();
+  images.origin = T_world_camera_.translation().cast<float>();
+  images.offset_m = kSurfaceOffsetM;
+  images.sun = sun_direction_world_;
+  scratch.sun_facing_pixel.resize(count);
+  scratch.sun_start_points.resize(count);
+  images.facing = scratch.sun_facing_pixel.data();
+  images.start_x = scratch.sun_start_points.x.data();
+  images.start_y = scratch.sun_start_points.y.data();
+  images.start_z = scratch.sun_start_points.z.data();
+  sunFacingPoints(images, count);
+  // Compacted without a branch (facing and not alternate too often for a predictor): every pixel
+  // writes the next slot, and only a facing one keeps it.
+  scratch.sun_starts.resize(count);
+  scratch.sun_pixels.resize(count);
+  const std::uint8_t* is_facing = scratch.sun_facing_pixel.data();
+  const float* x = scratch.sun_start_points.x.data();
+  const float* y = scratch.sun_start_points.y.data();
+  const float* z = scratch.sun_start_points.z.data();
+  Eigen::Vector3d* starts = scratch.sun_starts.data();
+  std::int32_t* pixels = scratch.sun_pixels.data();
+  std::size_t facing = 0;
   for (std::size_t k = 0; k < count; ++k) {
-    if (!hits.hit(k)) continue;
-    const Eigen::Vector3f normal(hits.normal_x[k], hits.normal_y[k], hits.normal_z[k]);
-    if (normal.cast<double>().dot(sun_direction_world_) <= 0.0) continue;
-    const Eigen::Vector3f direction(rays.x[k], rays.y[k], rays.z[k]);
-    const Eigen::Vector3f point = origin + hits.distance_m[k] * direction;
-    const Eigen::Vector3d start = (point + kSurfaceOffsetM * normal).cast<double>();
-    Eigen::Vector3d at;
-    if (!sun_windows_.firstCrossing(start, at)) continue;
-    scratch.segments.push_back({start.cast<float>(), at.cast<float>()});
+    starts[facing] = Eigen::Vector3d(x[k], y[k], z[k]);
+    pixels[facing] = static_cast<std::int32_t>(k);
+    facing += is_facing[k];
+  }
+  scratch.sun_starts.resize(facing);
+  scratch.sun_pixels.resize(facing);
+  // Those whose ray to the sun leaves through a window are queried.
+  sun_windows_.firstCrossings(scratch.sun_starts, scratch.sun_crossed, scratch.sun_crossings);
+  for (std::size_t j = 0; j < scratch.sun_starts.size(); ++j) {
+    if (scratch.sun_crossed[j] == 0) continue;
+    const auto k = static_cast<std::size_t>(scratch.sun_pixels[j]);
+    scratch.segments.push_back(
+        {scratch.sun_starts[j].cast<float>(), scratch.sun_crossings[j].cast<float>()});
     scratch.pixel.push_back(static_cast<std::int32_t>(begin + k));
     scratch.sun_facing.push_back(hits.normal_x[k] * sun_direction.x() +
                                  hits.normal_y[k] * sun_direction.y() +

@@ -171,6 +171,37 @@ void surfaceTermsForPixels(const SurfaceTermImages& in, std::size_t begin, std::
 }
 
 CORRIDOR_VECTOR_CLONES
+void sunFacingPoints(const SunFacingImages& in, std::size_t count) {
+  const float* __restrict distance = in.distance_m;
+  const float* __restrict normal_x = in.normal_x;
+  const float* __restrict normal_y = in.normal_y;
+  const float* __restrict normal_z = in.normal_z;
+  const std::int32_t* __restrict surface_id = in.surface_id;
+  const float* __restrict ray_x = in.ray_x;
+  const float* __restrict ray_y = in.ray_y;
+  const float* __restrict ray_z = in.ray_z;
+  std::uint8_t* __restrict facing = in.facing;
+  float* __restrict start_x = in.start_x;
+  float* __restrict start_y = in.start_y;
+  float* __restrict start_z = in.start_z;
+  const float ox = in.origin.x(), oy = in.origin.y(), oz = in.origin.z();
+  const float offset = in.offset_m;
+  const double sx = in.sun.x(), sy = in.sun.y(), sz = in.sun.z();
+#pragma omp simd
+  for (std::size_t k = 0; k < count; ++k) {
+    // Eigen sums a 3-vector dot product left to right.
+    const double towards_sun =
+        (static_cast<double>(normal_x[k]) * sx + static_cast<double>(normal_y[k]) * sy) +
+        static_cast<double>(normal_z[k]) * sz;
+    facing[k] = (surface_id[k] >= 0) & (towards_sun > 0.0);
+    const float d = distance[k];
+    start_x[k] = (ox + d * ray_x[k]) + offset * normal_x[k];
+    start_y[k] = (oy + d * ray_y[k]) + offset * normal_y[k];
+    start_z[k] = (oz + d * ray_z[k]) + offset * normal_z[k];
+  }
+}
+
+CORRIDOR_VECTOR_CLONES
 void sourceTermsForRows(const SourceTermImages& in, const AngleTables& angles,
                         const SourceTermConstants& constants, int row_begin, int row_end) {
   const SourceTermArrays a{

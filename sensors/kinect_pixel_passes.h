@@ -80,6 +80,31 @@ struct SurfaceTermImages {
 /// Pass 0 for pixels [begin, end).
 void surfaceTermsForPixels(const SurfaceTermImages& images, std::size_t begin, std::size_t end);
 
+/// Inputs and outputs of the sun-facing pass, for the pixels of a strip.
+struct SunFacingImages {
+  // The caster's hits and the world-frame unit rays (see SurfaceTermImages).
+  const float* distance_m = nullptr;
+  const float* normal_x = nullptr;
+  const float* normal_y = nullptr;
+  const float* normal_z = nullptr;
+  const std::int32_t* surface_id = nullptr;
+  const float* ray_x = nullptr;
+  const float* ray_y = nullptr;
+  const float* ray_z = nullptr;
+  Eigen::Vector3f origin = Eigen::Vector3f::Zero();  ///< the rays' origin
+  float offset_m = 0.0f;  ///< how far the visibility rays start off their surface
+  Eigen::Vector3d sun = Eigen::Vector3d::UnitZ();  ///< unit, towards the sun
+  std::uint8_t* facing = nullptr;  ///< out: 1 where a surface was hit and faces the sun
+  /// Out: origin + distance * ray + offset_m * normal, the start of the pixel's visibility ray.
+  float* start_x = nullptr;
+  float* start_y = nullptr;
+  float* start_z = nullptr;
+};
+
+/// The sun-facing pass for pixels [0, count): the same values, bit for bit, as Eigen gives for
+/// `normal.cast<double>().dot(sun) > 0` and `origin + distance * ray + offset_m * normal`.
+void sunFacingPoints(const SunFacingImages& images, std::size_t count);
+
 /// Functions of the incidence angle, tabulated over its cosine (acos and pow per pixel would
 /// cost more than the ray casting): `size` entries at cosines k / (size - 1).
 struct AngleTables {

@@ -1,5 +1,6 @@
 #include "sensors/lighting.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -58,18 +59,75 @@ WindowsTowards::WindowsTowards(const std::vector<WindowOpening>& windows,
   }
 }
 
+namespace {
+// The linear forms differ from crossing()'s quotients by rounding only (about 1e-14 for points
+// within tens of metres), so a margin of 1e-9 never rejects a window crossing() takes.
+constexpr double kMargin = 1e-9;
+// Points taken together by firstCrossings: consecutive pixels of a row, close in space.
+constexpr std::size_t kRunPoints = 64;
+
+bool mayCross(double a, double b) {
+  return a >= -kMargin && a <= 1.0 + kMargin && b >= -kMargin && b <= 1.0 + kMargin;
+}
+
+// The least and greatest of (p - corner) . gradient over the box [lo, hi]: a linear form takes
+// them at corners, coordinate by coordinate. Rounding here differs from the pointwise value's by
+// far less than kMargin, which absorbs it.
+std::pair<double, double> rangeOver(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                                    const Eigen::Vector3d& corner,
+                                    const Eigen::Vector3d& gradient) {
+  double least = 0.0, greatest = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const double from_lo = (lo[i] - corner[i]) * gradient[i];
+    const double from_hi = (hi[i] - corner[i]) * gradient[i];
+    least += std::min(from_lo, from_hi);
+    greatest += std::max(from_lo, from_hi);
+  }
+  return {least, greatest};
+}
+
+bool rangesMayCross(std::pair<double, double> a, std::pair<double, double> b) {
+  return a.second >= -kMargin && a.first <= 1.0 + kMargin && b.second >= -kMargin &&
+         b.first <= 1.0 + kMargin;
+}
+}  // namespace
+
 bool WindowsTowards::firstCrossing(const Eigen::Vector3d& point, Eigen::Vector3d& at) const {
-  // The linear forms differ from crossing()'s quotients by rounding only (about 1e-14 for points
-  // within tens of metres), so a margin of 1e-9 never rejects a window crossing() takes.
-  constexpr double kMargin = 1e-9;
   for (const Facing& f : facing_) {
     const Eigen::Vector3d offset = point - f.window.corner;
-    const double a = offset.dot(f.gradient_a);
-    const double b = offset.dot(f.gradient_b);
-    if (a < -kMargin || a > 1.0 + kMargin || b < -kMargin || b > 1.0 + kMargin) continue;
+    if (!mayCross(offset.dot(f.gradient_a), offset.dot(f.gradient_b))) continue;
     if (f.window.crossing(point, direction_, at)) return true;
   }
   return false;
+}
+
+void WindowsTowards::firstCrossings(std::span<const Eigen::Vector3d> points,
+                                    std::vector<std::uint8_t>& crossed,
+                                    std::vector<Eigen::Vector3d>& at) const {
+  crossed.assign(points.size(), 0);
+  at.resize(points.size());
+  for (std::size_t begin = 0; begin < points.size(); begin += kRunPoints) {
+    const std::size_t end = std::min(points.size(), begin + kRunPoints);
+    Eigen::Vector3d lo = points[begin], hi = points[begin];
+    for (std::size_t i = begin + 1; i < end; ++i) {
+      lo = lo.cwiseMin(points[i]);
+      hi = hi.cwiseMax(points[i]);
+    }
+    // Window by window in their order, each point taking the first that it crosses: the answer
+    // of firstCrossing, which tries the windows in the same order.
+    for (const Facing& f : facing_) {
+      if (!rangesMayCross(rangeOver(lo, hi, f.window.corner, f.gradient_a),
+                          rangeOver(lo, hi, f.window.corner, f.gradient_b))) {
+        continue;
+      }
+      for (std::size_t i = begin; i < end; ++i) {
+        if (crossed[i] != 0) continue;
+        const Eigen::Vector3d offset = points[i] - f.window.corner;
+        if (!mayCross(offset.dot(f.gradient_a), offset.dot(f.gradient_b))) continue;
+        if (f.window.crossing(points[i], direction_, at[i])) crossed[i] = 1;
+      }
+    }
+  }
 }
 
 }  // namespace corridor::sensors

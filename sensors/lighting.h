@@ -1,6 +1,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
+#include <span>
 #include <vector>
 
 namespace corridor::sensors {
@@ -45,6 +47,12 @@ class WindowsTowards {
   /// Whether the ray from `point` along the direction passes through an opening, as crossing()
   /// decides, and where it crosses the first such window (`at`).
   bool firstCrossing(const Eigen::Vector3d& point, Eigen::Vector3d& at) const;
+
+  /// firstCrossing for many points: `crossed[i]` is its answer for `points[i]` and, where it is 1,
+  /// `at[i]` its crossing (both resized). The points go in runs of neighbours (a frame's points in
+  /// pixel order), and a window no point of a run's bounding box can cross is skipped for the run.
+  void firstCrossings(std::span<const Eigen::Vector3d> points, std::vector<std::uint8_t>& crossed,
+                      std::vector<Eigen::Vector3d>& at) const;
 
  private:
   // crossing()'s a and b are linear in the point: (point - corner) . gradient.
