@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -40,6 +41,30 @@ void forEachBand(int threads, int height, int strip_rows, Fn&& fn) {
   }
   fn(0, 0, first_row(1));
   for (auto& w : workers) w.join();
+}
+
+// The projector-shadow sweep over `Rows` consecutive rows of projector columns (`width` apart)
+// at once: each row's running extreme is a chain of dependent min (or max) operations, and
+// interleaving the rows lets them overlap. Writes 1 to `shadowed` where the projector cannot see
+// the point, 0 elsewhere. The extreme is taken over every point (NaN compares false and leaves
+// it), which equals taking it over the points not in shadow: a point in shadow lies beyond it.
+template <bool kProjectorRight, int Rows>
+void sweepProjectorShadows(const float* column, int width, std::uint8_t* shadowed) {
+  constexpr float kTolerancePx = 1e-3f;
+  constexpr float kStart = kProjectorRight ? std::numeric_limits<float>::infinity()
+                                           : -std::numeric_limits<float>::infinity();
+  float extreme[Rows];
+  for (int r = 0; r < Rows; ++r) extreme[r] = kStart;
+  for (int k = 0; k < width; ++k) {
+    const int u = kProjectorRight ? width - 1 - k : k;
+    for (int r = 0; r < Rows; ++r) {
+      const std::size_t i = static_cast<std::size_t>(r) * width + u;
+      const float c = column[i];
+      const float e = extreme[r];
+      shadowed[i] = kProjectorRight ? c > e + kTolerancePx : c < e - kTolerancePx;
+      extreme[r] = kProjectorRight ? (c < e ? c : e) : (c > e ? c : e);
+    }
+  }
 }
 
 }  // namespace
@@ -365,26 +390,35 @@ void Kinect::markProjectorShadows(int row_begin, int row_end, BandScratch& scrat
   // whose projector column falls behind one already passed is hidden from it.
   if (!params_.faults.projector_shadows) return;
   const int w = intrinsics_.width;
+  const int rows = row_end - row_begin;
   const auto fb = static_cast<float>(intrinsics_.fx_px * params_.projector_offset_x_m);
-  const bool projector_right = params_.projector_offset_x_m > 0.0;
-  constexpr float kInfinity = std::numeric_limits<float>::infinity();
-  constexpr float kTolerancePx = 1e-3f;
   std::vector<float>& column = scratch.projector_column;
-  column.resize(static_cast<std::size_t>(w));
-  for (int v = row_begin; v < row_end; ++v) {
-    const std::size_t row = static_cast<std::size_t>(v) * w;
-    // Where the projector sees each pixel's point, in the camera's columns (NaN: no surface).
-    for (int u = 0; u < w; ++u) column[u] = static_cast<float>(u) - fb / true_depth_[row + u];
-    float extreme = projector_right ? kInfinity : -kInfinity;
-    for (int k = 0; k < w; ++k) {
-      const int u = projector_right ? w - 1 - k : k;
-      const float c = column[u];
-      if (std::isnan(c)) continue;
-      if (projector_right ? c > extreme + kTolerancePx : c < extreme - kTolerancePx) {
-        shadowed_[row + u] = 1;
-      } else {
-        extreme = projector_right ? std::min(extreme, c) : std::max(extreme, c);
-      }
+  column.resize(static_cast<std::size_t>(rows) * w);
+  const std::size_t begin = static_cast<std::size_t>(row_begin) * w;
+  // Where the projector sees each pixel's point, in the camera's columns (NaN: no surface).
+  for (int r = 0; r < rows; ++r) {
+    const std::size_t at = static_cast<std::size_t>(r) * w;
+    for (int u = 0; u < w; ++u) {
+      column[at + u] = static_cast<float>(u) - fb / true_depth_[begin + at + u];
+    }
+  }
+  const bool projector_right = params_.projector_offset_x_m > 0.0;
+  std::uint8_t* shadowed = shadowed_.data() + begin;
+  int r = 0;
+  for (; r + kStripRows <= rows; r += kStripRows) {
+    const std::size_t at = static_cast<std::size_t>(r) * w;
+    if (projector_right) {
+      sweepProjectorShadows<true, kStripRows>(column.data() + at, w, shadowed + at);
+    } else {
+      sweepProjectorShadows<false, kStripRows>(column.data() + at, w, shadowed + at);
+    }
+  }
+  for (; r < rows; ++r) {
+    const std::size_t at = static_cast<std::size_t>(r) * w;
+    if (projector_right) {
+      sweepProjectorShadows<true, 1>(column.data() + at, w, shadowed + at);
+    } else {
+      sweepProjectorShadows<false, 1>(column.data() + at, w, shadowed + at);
     }
   }
 }
