@@ -17,6 +17,7 @@ namespace corridor::sim {
 namespace {
 constexpr int kTile = 4;  // 4x4 pixels: one 16-ray packet
 constexpr int kLanes = kTile * kTile;
+constexpr int kStreamTiles = 16;  // tiles per rtcIntersectNM call
 // Segments stop this fraction short of their end so the target surface itself does not count.
 constexpr float kSegmentEndFraction = 1.0f - 1e-4f;
 
@@ -37,9 +38,11 @@ struct TileHits {
 };
 
 // Puts the tile's rays into the packet and resets its per-ray state. A lane outside the tile's
-// bounds is switched off and takes the tile's first ray, which Embree ignores.
+// bounds takes the tile's first ray and is switched off (a stream call has no mask: Embree skips
+// a ray whose tfar is below its tnear).
 void loadTile(const sensors::RayDirections& directions, int width, const TileBounds& tile,
-              RTCRayHit16& packet, int* valid) {
+              RTCRayHit16& packet) {
+  constexpr float kInfinity = std::numeric_limits<float>::infinity();
   if (tile.full()) {
     for (int r = 0; r < kTile; ++r) {
       const auto at = static_cast<std::size_t>(tile.v0 + r) * width + tile.u0;
@@ -47,22 +50,21 @@ void loadTile(const sensors::RayDirections& directions, int width, const TileBou
       std::memcpy(packet.ray.dir_y + r * kTile, directions.y.data() + at, kTile * sizeof(float));
       std::memcpy(packet.ray.dir_z + r * kTile, directions.z.data() + at, kTile * sizeof(float));
     }
-    for (int k = 0; k < kLanes; ++k) valid[k] = -1;
+    for (int k = 0; k < kLanes; ++k) packet.ray.tfar[k] = kInfinity;
   } else {
     for (int k = 0; k < kLanes; ++k) {
       const int column = k % kTile, row = k / kTile;
       const bool inside = column < tile.columns && row < tile.rows;
-      valid[k] = inside ? -1 : 0;
       const auto at = static_cast<std::size_t>(tile.v0 + (inside ? row : 0)) * width + tile.u0 +
                       (inside ? column : 0);
       packet.ray.dir_x[k] = directions.x[at];
       packet.ray.dir_y[k] = directions.y[at];
       packet.ray.dir_z[k] = directions.z[at];
+      packet.ray.tfar[k] = inside ? kInfinity : -kInfinity;
     }
   }
   for (int k = 0; k < kLanes; ++k) {
     packet.ray.tnear[k] = 0.0f;
-    packet.ray.tfar[k] = std::numeric_limits<float>::infinity();
     packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
     packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
   }
@@ -241,27 +243,40 @@ void EmbreeRayCaster::castRows(const Eigen::Vector3f& origin,
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-  alignas(64) RTCRayHit16 packet;
-  // Fields that are the same for every ray of every packet.
-  for (int k = 0; k < kLanes; ++k) {
-    packet.ray.org_x[k] = origin.x();
-    packet.ray.org_y[k] = origin.y();
-    packet.ray.org_z[k] = origin.z();
-    packet.ray.time[k] = 0.0f;
-    packet.ray.mask[k] = 0xFFFFFFFFu;
-    packet.ray.id[k] = static_cast<unsigned>(k);
-    packet.ray.flags[k] = 0;
+  // The tiles go to Embree as a coherent stream of packets, a chunk of a tile row per call: its
+  // stream traversal takes a VGA frame's rays in ~10 % less time than one rtcIntersect16 call per
+  // tile.
+  alignas(64) RTCRayHit16 packets[kStreamTiles];
+  for (RTCRayHit16& packet : packets) {
+    // Fields that are the same for every ray of every packet.
+    for (int k = 0; k < kLanes; ++k) {
+      packet.ray.org_x[k] = origin.x();
+      packet.ray.org_y[k] = origin.y();
+      packet.ray.org_z[k] = origin.z();
+      packet.ray.time[k] = 0.0f;
+      packet.ray.mask[k] = 0xFFFFFFFFu;
+      packet.ray.id[k] = static_cast<unsigned>(k);
+      packet.ray.flags[k] = 0;
+    }
+    std::memset(&packet.hit, 0, sizeof(packet.hit));  // lanes that miss keep defined normals
   }
-  std::memset(&packet.hit, 0, sizeof(packet.hit));  // lanes that miss keep defined normals
   TileHits tile;
-  alignas(64) int valid[kLanes];
+  const int tiles_per_row = (width + kTile - 1) / kTile;
   for (int v0 = 0; v0 < rows; v0 += kTile) {
-    for (int u0 = 0; u0 < width; u0 += kTile) {
-      const TileBounds bounds{u0, v0, std::min(kTile, width - u0), std::min(kTile, rows - v0)};
-      loadTile(directions, width, bounds, packet, valid);
-      rtcIntersect16(valid, impl_->scene, &context, &packet);
-      readOutPacket(packet, impl_->first_box_of_geometry.data(), impl_->body_of_box.data(), tile);
-      storeTile(tile, width, bounds, hits);
+    for (int t0 = 0; t0 < tiles_per_row; t0 += kStreamTiles) {
+      const int count = std::min(kStreamTiles, tiles_per_row - t0);
+      auto bounds = [&](int t) {
+        const int u0 = (t0 + t) * kTile;
+        return TileBounds{u0, v0, std::min(kTile, width - u0), std::min(kTile, rows - v0)};
+      };
+      for (int t = 0; t < count; ++t) loadTile(directions, width, bounds(t), packets[t]);
+      rtcIntersectNM(impl_->scene, &context, reinterpret_cast<RTCRayHitN*>(packets), kLanes,
+                     static_cast<unsigned>(count), sizeof(RTCRayHit16));
+      for (int t = 0; t < count; ++t) {
+        readOutPacket(packets[t], impl_->first_box_of_geometry.data(), impl_->body_of_box.data(),
+                      tile);
+        storeTile(tile, width, bounds(t), hits);
+      }
     }
   }
 }
