@@ -225,7 +225,7 @@ void Kinect::prepareSunBlinding(RayCaster& caster) {
   Eigen::Vector3d at;
   if (!sun_windows_.firstCrossing(origin, at)) return;
   // The sun is seen only if nothing stands between the camera and the window.
-  std::vector<Segment>& query = scratch_[0].segments;  // runBand clears it before its own queries
+  std::vector<Segment>& query = scratch_[0].segments;  // cleared before the strips' own queries
   query.assign(1, {origin.cast<float>(), at.cast<float>()});
   caster.occluded(query, scratch_[0].blocked);
   sun_blinding_ = scratch_[0].blocked[0] == 0;
@@ -330,20 +330,22 @@ void Kinect::collectSunQueries(int row_begin, int row_end, BandScratch& scratch)
   images.offset_m = kSurfaceOffsetM;
   images.sun = sun_direction_world_;
   scratch.sun_facing_pixel.resize(count);
-  scratch.sun_start_points.resize(count);
+  scratch.sun_start_x.resize(count);
+  scratch.sun_start_y.resize(count);
+  scratch.sun_start_z.resize(count);
   images.facing = scratch.sun_facing_pixel.data();
-  images.start_x = scratch.sun_start_points.x.data();
-  images.start_y = scratch.sun_start_points.y.data();
-  images.start_z = scratch.sun_start_points.z.data();
+  images.start_x = scratch.sun_start_x.data();
+  images.start_y = scratch.sun_start_y.data();
+  images.start_z = scratch.sun_start_z.data();
   sunFacingPoints(images, count);
   // Compacted without a branch (facing and not alternate too often for a predictor): every pixel
   // writes the next slot, and only a facing one keeps it.
   scratch.sun_starts.resize(count);
   scratch.sun_pixels.resize(count);
   const std::uint8_t* is_facing = scratch.sun_facing_pixel.data();
-  const float* x = scratch.sun_start_points.x.data();
-  const float* y = scratch.sun_start_points.y.data();
-  const float* z = scratch.sun_start_points.z.data();
+  const float* x = scratch.sun_start_x.data();
+  const float* y = scratch.sun_start_y.data();
+  const float* z = scratch.sun_start_z.data();
   Eigen::Vector3d* starts = scratch.sun_starts.data();
   std::int32_t* pixels = scratch.sun_pixels.data();
   std::size_t facing = 0;

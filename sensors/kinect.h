@@ -157,17 +157,18 @@ class Kinect {
     std::vector<std::uint8_t> blocked;  // the caster's answers
     std::vector<std::int32_t> pixel;    // the pixel of each query
     std::vector<float> sun_facing;      // cosine between each queried surface and the sun
-    // Per pixel of the strip: whether its surface faces the sun, and its visibility ray's start
-    // (points, not directions, in a RayDirections' arrays).
+    // Per pixel of the strip: whether its surface faces the sun, and its visibility ray's start.
     std::vector<std::uint8_t> sun_facing_pixel;
-    RayDirections sun_start_points;
+    std::vector<float> sun_start_x;
+    std::vector<float> sun_start_y;
+    std::vector<float> sun_start_z;
     // The strip's surface points facing the sun (their visibility rays' starts), their pixels
     // within the strip, and whether and where each ray leaves through a window.
     std::vector<Eigen::Vector3d> sun_starts;
     std::vector<std::int32_t> sun_pixels;
     std::vector<std::uint8_t> sun_crossed;
     std::vector<Eigen::Vector3d> sun_crossings;
-    std::vector<float> projector_column;  // one row's projector columns
+    std::vector<float> projector_column;  // the strip's projector columns, row by row
     // The rows [first, second) the band took through pass 1 and through pass 2 on its own.
     std::pair<int, int> source_rows{0, 0};
     std::pair<int, int> fault_rows{0, 0};
