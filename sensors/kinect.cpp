@@ -318,14 +318,8 @@ void Kinect::collectSunQueries(int row_begin, int row_end, BandScratch& scratch)
   const RayDirections& rays = scratch.world_rays;
   // The surface points facing the sun, just off their surface, in pixel order.
   SunFacingImages images;
-  images.distance_m = hits.distance_m.data();
-  images.normal_x = hits.normal_x.data();
-  images.normal_y = hits.normal_y.data();
-  images.normal_z = hits.normal_z.data();
-  images.surface_id = hits.surface_id.data();
-  images.ray_x = rays.x.data();
-  images.ray_y = rays.y.data();
-  images.ray_z = rays.z.data();
+  images.hits = &hits;
+  images.rays = &rays;
   images.origin = T_world_camera_.translation().cast<float>();
   images.offset_m = kSurfaceOffsetM;
   images.sun = sun_direction_world_;
@@ -337,7 +331,7 @@ void Kinect::collectSunQueries(int row_begin, int row_end, BandScratch& scratch)
   images.start_x = scratch.sun_start_x.data();
   images.start_y = scratch.sun_start_y.data();
   images.start_z = scratch.sun_start_z.data();
-  sunFacingPoints(images, count);
+  sunFacingPoints(images);
   // Compacted without a branch (facing and not alternate too often for a predictor): every pixel
   // writes the next slot, and only a facing one keeps it.
   scratch.sun_starts.resize(count);

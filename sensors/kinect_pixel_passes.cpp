@@ -171,15 +171,16 @@ void surfaceTermsForPixels(const SurfaceTermImages& in, std::size_t begin, std::
 }
 
 CORRIDOR_VECTOR_CLONES
-void sunFacingPoints(const SunFacingImages& in, std::size_t count) {
-  const float* __restrict distance = in.distance_m;
-  const float* __restrict normal_x = in.normal_x;
-  const float* __restrict normal_y = in.normal_y;
-  const float* __restrict normal_z = in.normal_z;
-  const std::int32_t* __restrict surface_id = in.surface_id;
-  const float* __restrict ray_x = in.ray_x;
-  const float* __restrict ray_y = in.ray_y;
-  const float* __restrict ray_z = in.ray_z;
+void sunFacingPoints(const SunFacingImages& in) {
+  const std::size_t count = in.hits->size();
+  const float* __restrict distance = in.hits->distance_m.data();
+  const float* __restrict normal_x = in.hits->normal_x.data();
+  const float* __restrict normal_y = in.hits->normal_y.data();
+  const float* __restrict normal_z = in.hits->normal_z.data();
+  const std::int32_t* __restrict surface_id = in.hits->surface_id.data();
+  const float* __restrict ray_x = in.rays->x.data();
+  const float* __restrict ray_y = in.rays->y.data();
+  const float* __restrict ray_z = in.rays->z.data();
   std::uint8_t* __restrict facing = in.facing;
   float* __restrict start_x = in.start_x;
   float* __restrict start_y = in.start_y;

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "sensors/hit_image.h"
 #include "sensors/kinect_frame_stats.h"
 #include "sensors/ray_directions.h"
 
@@ -82,15 +83,8 @@ void surfaceTermsForPixels(const SurfaceTermImages& images, std::size_t begin, s
 
 /// Inputs and outputs of the sun-facing pass, for the pixels of a strip.
 struct SunFacingImages {
-  // The caster's hits and the world-frame unit rays (see SurfaceTermImages).
-  const float* distance_m = nullptr;
-  const float* normal_x = nullptr;
-  const float* normal_y = nullptr;
-  const float* normal_z = nullptr;
-  const std::int32_t* surface_id = nullptr;
-  const float* ray_x = nullptr;
-  const float* ray_y = nullptr;
-  const float* ray_z = nullptr;
+  const HitImage* hits = nullptr;                    ///< the strip's first hits
+  const RayDirections* rays = nullptr;               ///< the strip's world-frame unit rays
   Eigen::Vector3f origin = Eigen::Vector3f::Zero();  ///< the rays' origin
   float offset_m = 0.0f;  ///< how far the visibility rays start off their surface
   Eigen::Vector3d sun = Eigen::Vector3d::UnitZ();  ///< unit, towards the sun
@@ -101,9 +95,9 @@ struct SunFacingImages {
   float* start_z = nullptr;
 };
 
-/// The sun-facing pass for pixels [0, count): the same values, bit for bit, as Eigen gives for
+/// The sun-facing pass for the strip's pixels: the same values, bit for bit, as Eigen gives for
 /// `normal.cast<double>().dot(sun) > 0` and `origin + distance * ray + offset_m * normal`.
-void sunFacingPoints(const SunFacingImages& images, std::size_t count);
+void sunFacingPoints(const SunFacingImages& images);
 
 /// Functions of the incidence angle, tabulated over its cosine (acos and pow per pixel would
 /// cost more than the ray casting): `size` entries at cosines k / (size - 1).

@@ -92,11 +92,16 @@ bool rangesMayCross(std::pair<double, double> a, std::pair<double, double> b) {
 }
 }  // namespace
 
+bool WindowsTowards::crosses(const Facing& f, const Eigen::Vector3d& point,
+                             Eigen::Vector3d& at) const {
+  const Eigen::Vector3d offset = point - f.window.corner;
+  return mayCross(offset.dot(f.gradient_a), offset.dot(f.gradient_b)) &&
+         f.window.crossing(point, direction_, at);
+}
+
 bool WindowsTowards::firstCrossing(const Eigen::Vector3d& point, Eigen::Vector3d& at) const {
   for (const Facing& f : facing_) {
-    const Eigen::Vector3d offset = point - f.window.corner;
-    if (!mayCross(offset.dot(f.gradient_a), offset.dot(f.gradient_b))) continue;
-    if (f.window.crossing(point, direction_, at)) return true;
+    if (crosses(f, point, at)) return true;
   }
   return false;
 }
@@ -121,10 +126,7 @@ void WindowsTowards::firstCrossings(std::span<const Eigen::Vector3d> points,
         continue;
       }
       for (std::size_t i = begin; i < end; ++i) {
-        if (crossed[i] != 0) continue;
-        const Eigen::Vector3d offset = points[i] - f.window.corner;
-        if (!mayCross(offset.dot(f.gradient_a), offset.dot(f.gradient_b))) continue;
-        if (f.window.crossing(points[i], direction_, at[i])) crossed[i] = 1;
+        if (crossed[i] == 0 && crosses(f, points[i], at[i])) crossed[i] = 1;
       }
     }
   }

@@ -61,6 +61,9 @@ class WindowsTowards {
     Eigen::Vector3d gradient_a;
     Eigen::Vector3d gradient_b;
   };
+  // Whether the ray from `point` leaves through this window: the two dot products first, then
+  // crossing(), which decides and writes `at`.
+  bool crosses(const Facing& window, const Eigen::Vector3d& point, Eigen::Vector3d& at) const;
   Eigen::Vector3d direction_ = Eigen::Vector3d::UnitZ();
   std::vector<Facing> facing_;
 };

@@ -40,6 +40,17 @@ class KinectWorldTest : public ::testing::Test {
   KinectWorldTest()
       : world_(loadWorldSpec(kSource + "/worlds/paper_corridor.yaml")),
         robot_(loadRobotSpec(kSource + "/worlds/robots/pioneer2at.yaml")) {}
+  // A frame in the noon sun from a fixed pose, the Kinect's rows over `threads` threads.
+  sensors::KinectFrameStats captureInDirectSun(sensors::RayCaster& caster, int threads,
+                                               nav::DepthFrame& frame) {
+    sensors::KinectParams params;
+    params.threads = threads;
+    sensors::Kinect kinect(params, robot_.kinect, 99);
+    kinect.setEnvironment(makeKinectEnvironment(
+        world_, loadLighting(kSource + "/scenarios/lighting/direct_sunlight.yaml")));
+    kinect.capture(caster, basePose(3.5, -0.6, 0.1), 17, 0.5, frame);
+    return kinect.lastStats();
+  }
   World world_;
   RobotSpec robot_;
 };
@@ -295,18 +306,10 @@ class RecordingCaster : public sensors::RayCaster {
 // other groups may differ in a few pixels, which a single frame rarely shows.
 TEST_F(KinectWorldTest, CasterCallsAreTheSameWhateverTheThreadCount) {
   EmbreeRayCaster embree(world_);
-  const auto environment = makeKinectEnvironment(
-      world_, loadLighting(kSource + "/scenarios/lighting/direct_sunlight.yaml"));
-  const Eigen::Isometry3d pose = basePose(3.5, -0.6, 0.1);
   auto calls = [&](int threads) {
     RecordingCaster caster(embree);
-    sensors::KinectParams params;
-    params.threads = threads;
-    sensors::Kinect kinect(params, robot_.kinect, 99);
-    kinect.setEnvironment(environment);
     nav::DepthFrame frame;
-    kinect.capture(caster, pose, 17, 0.5, frame);
-    EXPECT_GT(kinect.lastStats().sunlit, 0);
+    EXPECT_GT(captureInDirectSun(caster, threads, frame).sunlit, 0);
     return caster.sortedCalls();
   };
   const auto reference = calls(1);
@@ -323,30 +326,19 @@ TEST_F(KinectWorldTest, CasterCallsAreTheSameWhateverTheThreadCount) {
 
 TEST_F(KinectWorldTest, FrameIsBitIdenticalWhateverTheThreadCount) {
   EmbreeRayCaster caster(world_);
-  const auto environment = makeKinectEnvironment(
-      world_, loadLighting(kSource + "/scenarios/lighting/direct_sunlight.yaml"));
-  const Eigen::Isometry3d pose = basePose(3.5, -0.6, 0.1);
-  sensors::Kinect one(sensors::KinectParams{}, robot_.kinect, 99);
-  one.setEnvironment(environment);
   nav::DepthFrame reference;
-  one.capture(caster, pose, 17, 0.5, reference);
-  EXPECT_GT(one.lastStats().valid, one.lastStats().pixels / 3);
-  EXPECT_GT(one.lastStats().sunlit, 0);
-  // Bands of uneven sizes, and at 64 threads bands narrower than the lateral noise's reach, so
-  // that the rows beside band boundaries take the deferred path.
+  const sensors::KinectFrameStats a = captureInDirectSun(caster, 1, reference);
+  EXPECT_GT(a.valid, a.pixels / 3);
+  EXPECT_GT(a.sunlit, 0);
+  // Bands of uneven sizes (7 threads: 8 or 9 strips each), and at 64 threads one 8-row strip a
+  // band (the image has 60), so that many rows lie near a band boundary and take the deferred path.
   for (const int threads : {2, 3, 7, 64}) {
     SCOPED_TRACE(threads);
-    sensors::KinectParams params;
-    params.threads = threads;
-    sensors::Kinect many(params, robot_.kinect, 99);
-    many.setEnvironment(environment);
     nav::DepthFrame frame;
-    many.capture(caster, pose, 17, 0.5, frame);
+    const sensors::KinectFrameStats b = captureInDirectSun(caster, threads, frame);
     ASSERT_EQ(reference.depth_m.size(), frame.depth_m.size());
     EXPECT_EQ(0, std::memcmp(reference.depth_m.data(), frame.depth_m.data(),
                              frame.depth_m.size() * sizeof(float)));
-    const auto& a = one.lastStats();
-    const auto& b = many.lastStats();
     EXPECT_EQ(a.valid, b.valid);
     EXPECT_EQ(a.no_surface, b.no_surface);
     EXPECT_EQ(a.projector_shadow, b.projector_shadow);
