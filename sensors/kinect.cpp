@@ -1,6 +1,7 @@
 #include "sensors/kinect.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -110,7 +111,6 @@ Kinect::Kinect(const KinectParams& params, const nav::CameraMount& mount, std::u
       random_(deriveStreamKey(seed, "kinect")) {
   params_.validate();
   mount_.validate();
-  const auto pixels = static_cast<std::size_t>(intrinsics_.width) * intrinsics_.height;
   camera_ray_x_.resize(static_cast<std::size_t>(intrinsics_.width));
   camera_ray_y_.resize(static_cast<std::size_t>(intrinsics_.height));
   for (int u = 0; u < intrinsics_.width; ++u) {
@@ -119,16 +119,6 @@ Kinect::Kinect(const KinectParams& params, const nav::CameraMount& mount, std::u
   for (int v = 0; v < intrinsics_.height; ++v) {
     camera_ray_y_[v] = static_cast<float>((v - intrinsics_.cy_px) / intrinsics_.fy_px);
   }
-  surface_id_.resize(pixels);
-  true_depth_.resize(pixels);
-  cos_incidence_.resize(pixels);
-  sunlit_.resize(pixels);
-  shadowed_.resize(pixels);
-  reflectance_.resize(pixels);
-  background_.resize(pixels);
-  lateral_sigma_px_.resize(pixels);
-  source_keep_.resize(pixels);
-  source_noise_sigma_m_.resize(pixels);
   scratch_.resize(static_cast<std::size_t>(params_.threads));
   const double lateral_scale = intrinsics_.fx_px / 571.26;  // the lateral noise was measured at VGA
   const double grazing_start = params_.grazing_start_deg * kDegToRad;
@@ -162,6 +152,13 @@ Kinect::Kinect(const KinectParams& params, const nav::CameraMount& mount, std::u
       *std::max_element(angle_lateral_sigma_px_.begin(), angle_lateral_sigma_px_.end());
   // roundToInt moves a pixel by at most |shift| + 1/2 rows; one more row covers float rounding.
   max_shift_rows_ = static_cast<int>(std::ceil(widest_sigma * extreme_sample + 0.5)) + 1;
+  halo_rows_ = (max_shift_rows_ + 1 + kStripRows - 1) / kStripRows * kStripRows;
+  // While a strip is written, the fault pass still reads rows back to 2 * max_shift_rows_ + 1
+  // above it (see runBand): the ring must not wrap onto those.
+  ring_rows_ =
+      static_cast<int>(std::bit_ceil(static_cast<unsigned>(2 * max_shift_rows_ + kStripRows + 1)));
+  const auto ring_pixels = static_cast<std::size_t>(ring_rows_) * intrinsics_.width;
+  for (BandScratch& scratch : scratch_) scratch.ring.resize(ring_pixels);
 
   const KinectFaults& f = params_.faults;
   constexpr float kNoCap = std::numeric_limits<float>::infinity();
@@ -185,6 +182,26 @@ Kinect::Kinect(const KinectParams& params, const nav::CameraMount& mount, std::u
   fc.min_depth_m = static_cast<float>(params_.min_depth_m);
   fc.max_depth_m = static_cast<float>(params_.max_depth_m);
   band_stats_.resize(static_cast<std::size_t>(params_.threads));
+}
+
+void Kinect::TermRing::resize(std::size_t pixels) {
+  true_depth.resize(pixels);
+  cos_incidence.resize(pixels);
+  reflectance.resize(pixels);
+  background.resize(pixels);
+  shadowed.resize(pixels);
+  lateral_sigma_px.resize(pixels);
+  keep.resize(pixels);
+  noise_sigma_m.resize(pixels);
+}
+
+void Kinect::recordGroundTruth(bool on) {
+  record_ground_truth_ = on;
+  const auto pixels = on ? static_cast<std::size_t>(intrinsics_.width) * intrinsics_.height : 0;
+  surface_id_.assign(pixels, -1);
+  true_depth_.assign(pixels, std::numeric_limits<float>::quiet_NaN());
+  sunlit_.assign(pixels, 0);
+  shadowed_.assign(pixels, 0);
 }
 
 void Kinect::setEnvironment(const KinectEnvironment& environment) {
@@ -235,53 +252,60 @@ void Kinect::prepareSunBlinding(RayCaster& caster) {
 void Kinect::runBand(RayCaster& caster, std::uint64_t frame_index, int row_begin, int row_end,
                      BandScratch& scratch, nav::DepthFrame& out, KinectFrameStats& stats) {
   const int height = intrinsics_.height;
-  // The rows this band can take through passes 1 and 2 alone: pass 1 reads the depth of the rows
-  // above and below, pass 2 the terms of rows up to max_shift_rows_ away, and rows across a band
-  // boundary are another thread's. Image edges have no such neighbour.
-  const int source_first = row_begin == 0 ? 0 : std::min(row_begin + 1, row_end);
-  const int source_last = row_end == height ? height : row_end - 1;
-  const int fault_first = row_begin == 0 ? 0 : std::min(source_first + max_shift_rows_, row_end);
-  int source_done = source_first;
-  int fault_done = fault_first;
+  // The band's rows read the terms of rows up to max_shift_rows_ away, and those the depth of the
+  // rows beside them: the band works out those rows of its neighbours too (a halo of whole
+  // strips, which come out as the neighbour's own, bit for bit), so that bands share nothing.
+  const int first = std::max(row_begin - halo_rows_, 0);
+  const int last = std::min(row_end + halo_rows_, height);
+  // Pass 1 reads the rows above and below, which a halo's outer row lacks.
+  int source_done = first == 0 ? 0 : first + 1;
+  const int source_last = last == height ? height : last - 1;
+  int fault_done = row_begin;
   // Strip by strip, each pass as soon as the rows it reads are ready, so that what a pass reads
-  // was written a few strips before and is still in the cache: run image by image, the passes
-  // spent more time on memory than on arithmetic at VGA.
-  for (int strip = row_begin; strip < row_end; strip += kStripRows) {
-    const int strip_end = std::min(strip + kStripRows, row_end);
+  // was written a few strips before and is still in the cache. While strip [s, s + 8) is written,
+  // pass 2 has done the rows above s - 1 - max_shift_rows_ and reads the terms from
+  // max_shift_rows_ rows above those on: ring_rows_ covers them.
+  for (int strip = first; strip < last; strip += kStripRows) {
+    const int strip_end = std::min(strip + kStripRows, last);
+    const bool own = strip >= row_begin && strip < row_end;
     castAndDescribeRows(caster, strip, strip_end, scratch);
     collectSunQueries(strip, strip_end, scratch);
     markProjectorShadows(strip, strip_end, scratch);
-    applySunlight(caster, scratch, stats);
+    const int sunlit = applySunlight(caster, strip, scratch);
+    if (own) {
+      stats.sunlit += sunlit;
+      if (record_ground_truth_) copyGroundTruth(strip, strip_end, scratch);
+    }
     const int source_ready = std::min(strip_end == height ? height : strip_end - 1, source_last);
     if (source_ready > source_done) {
-      prepareSourceTermsForRows(source_done, source_ready);
+      prepareSourceTermsForRows(source_done, source_ready, scratch);
       source_done = source_ready;
     }
     const int fault_ready =
         std::min(source_done == height ? height : source_done - max_shift_rows_, row_end);
     if (fault_ready > fault_done) {
-      applyFaultsToRows(frame_index, fault_done, fault_ready, out, stats);
+      applyFaultsToRows(frame_index, fault_done, fault_ready, scratch, out, stats);
       fault_done = fault_ready;
     }
   }
-  scratch.source_rows = {source_first, source_done};
-  scratch.fault_rows = {fault_first, fault_done};
 }
 
 void Kinect::castAndDescribeRows(RayCaster& caster, int row_begin, int row_end,
                                  BandScratch& scratch) {
   const int w = intrinsics_.width;
-  const std::size_t begin = static_cast<std::size_t>(row_begin) * w;
   const std::size_t count = static_cast<std::size_t>(row_end - row_begin) * w;
   scratch.camera_rays.resize(count);
   scratch.world_rays.resize(count);
   scratch.hits.resize(count);
+  scratch.sunlit.resize(count);
   cameraRaysForRows(camera_ray_x_.data(), camera_ray_y_.data(), w, row_begin, row_end,
                     scratch.camera_rays);
   rotateDirections(T_world_camera_.linear().cast<float>(), scratch.camera_rays, 0, count,
                    scratch.world_rays);
   caster.castRows(T_world_camera_.translation().cast<float>(), scratch.world_rays, w, scratch.hits);
-  // Inputs are the strip's, outputs the whole image's from the strip's first pixel on.
+  // Inputs are the strip's, outputs the ring's from the strip's first pixel on.
+  TermRing& ring = scratch.ring;
+  const std::size_t at = ringOffset(row_begin);
   SurfaceTermImages images;
   images.distance_m = scratch.hits.distance_m.data();
   images.normal_x = scratch.hits.normal_x.data();
@@ -295,13 +319,12 @@ void Kinect::castAndDescribeRows(RayCaster& caster, int row_begin, int row_end,
   images.reflectance_by_surface = reflectance_by_surface_.data();
   images.surface_count = static_cast<std::int32_t>(environment_.reflectance.size());
   images.ambient_w_m2 = static_cast<float>(environment_.lighting.ambient_irradiance_w_m2);
-  images.surface_id_out = surface_id_.data() + begin;
-  images.true_depth_m = true_depth_.data() + begin;
-  images.cos_incidence = cos_incidence_.data() + begin;
-  images.reflectance = reflectance_.data() + begin;
-  images.background_w_m2 = background_.data() + begin;
-  images.shadowed = shadowed_.data() + begin;
-  images.sunlit = sunlit_.data() + begin;
+  images.true_depth_m = ring.true_depth.data() + at;
+  images.cos_incidence = ring.cos_incidence.data() + at;
+  images.reflectance = ring.reflectance.data() + at;
+  images.background_w_m2 = ring.background.data() + at;
+  images.shadowed = ring.shadowed.data() + at;
+  images.sunlit = scratch.sunlit.data();
   surfaceTermsForPixels(images, 0, count);
 }
 
@@ -312,7 +335,6 @@ void Kinect::collectSunQueries(int row_begin, int row_end, BandScratch& scratch)
   const Lighting& light = environment_.lighting;
   if (!(params_.faults.light && light.sun && light.sun_irradiance_w_m2 > 0.0)) return;
   const Eigen::Vector3f sun_direction = sun_direction_world_.cast<float>();
-  const std::size_t begin = static_cast<std::size_t>(row_begin) * intrinsics_.width;
   const std::size_t count = static_cast<std::size_t>(row_end - row_begin) * intrinsics_.width;
   const HitImage& hits = scratch.hits;
   const RayDirections& rays = scratch.world_rays;
@@ -357,31 +379,44 @@ void Kinect::collectSunQueries(int row_begin, int row_end, BandScratch& scratch)
     const auto k = static_cast<std::size_t>(scratch.sun_pixels[j]);
     scratch.segments.push_back(
         {scratch.sun_starts[j].cast<float>(), scratch.sun_crossings[j].cast<float>()});
-    scratch.pixel.push_back(static_cast<std::int32_t>(begin + k));
+    scratch.pixel.push_back(static_cast<std::int32_t>(k));
     scratch.sun_facing.push_back(hits.normal_x[k] * sun_direction.x() +
                                  hits.normal_y[k] * sun_direction.y() +
                                  hits.normal_z[k] * sun_direction.z());
   }
 }
 
-void Kinect::applySunlight(RayCaster& caster, BandScratch& scratch, KinectFrameStats& stats) {
+int Kinect::applySunlight(RayCaster& caster, int row_begin, BandScratch& scratch) const {
   // The strip's queries go to the caster in one call, so that each is answered beside the same
   // others whatever the thread count (see forEachBand).
-  if (scratch.segments.empty()) return;
+  if (scratch.segments.empty()) return 0;
   caster.occluded(scratch.segments, scratch.blocked);
   const Lighting& light = environment_.lighting;
   const auto ambient = static_cast<float>(light.ambient_irradiance_w_m2);
   const auto sun_irradiance = static_cast<float>(light.sun_irradiance_w_m2);
+  float* background = scratch.ring.background.data() + ringOffset(row_begin);
+  int sunlit = 0;
   for (std::size_t k = 0; k < scratch.segments.size(); ++k) {
     if (scratch.blocked[k] != 0) continue;
     const auto i = static_cast<std::size_t>(scratch.pixel[k]);
-    sunlit_[i] = 1;
-    ++stats.sunlit;
-    background_[i] = ambient + sun_irradiance * std::max(0.0f, scratch.sun_facing[k]);
+    scratch.sunlit[i] = 1;
+    ++sunlit;
+    background[i] = ambient + sun_irradiance * std::max(0.0f, scratch.sun_facing[k]);
   }
+  return sunlit;
 }
 
-void Kinect::markProjectorShadows(int row_begin, int row_end, BandScratch& scratch) {
+void Kinect::copyGroundTruth(int row_begin, int row_end, const BandScratch& scratch) {
+  const std::size_t count = static_cast<std::size_t>(row_end - row_begin) * intrinsics_.width;
+  const std::size_t begin = static_cast<std::size_t>(row_begin) * intrinsics_.width;
+  const std::size_t at = ringOffset(row_begin);
+  std::copy_n(scratch.hits.surface_id.data(), count, surface_id_.data() + begin);
+  std::copy_n(scratch.ring.true_depth.data() + at, count, true_depth_.data() + begin);
+  std::copy_n(scratch.sunlit.data(), count, sunlit_.data() + begin);
+  std::copy_n(scratch.ring.shadowed.data() + at, count, shadowed_.data() + begin);
+}
+
+void Kinect::markProjectorShadows(int row_begin, int row_end, BandScratch& scratch) const {
   // Along each row, the projector's epipolar line: sweeping away from the projector, a point
   // whose projector column falls behind one already passed is hidden from it.
   if (!params_.faults.projector_shadows) return;
@@ -390,16 +425,17 @@ void Kinect::markProjectorShadows(int row_begin, int row_end, BandScratch& scrat
   const auto fb = static_cast<float>(intrinsics_.fx_px * params_.projector_offset_x_m);
   std::vector<float>& column = scratch.projector_column;
   column.resize(static_cast<std::size_t>(rows) * w);
-  const std::size_t begin = static_cast<std::size_t>(row_begin) * w;
+  const std::size_t begin = ringOffset(row_begin);
+  const float* true_depth = scratch.ring.true_depth.data() + begin;
   // Where the projector sees each pixel's point, in the camera's columns (NaN: no surface).
   for (int r = 0; r < rows; ++r) {
     const std::size_t at = static_cast<std::size_t>(r) * w;
     for (int u = 0; u < w; ++u) {
-      column[at + u] = static_cast<float>(u) - fb / true_depth_[begin + at + u];
+      column[at + u] = static_cast<float>(u) - fb / true_depth[at + u];
     }
   }
   const bool projector_right = params_.projector_offset_x_m > 0.0;
-  std::uint8_t* shadowed = shadowed_.data() + begin;
+  std::uint8_t* shadowed = scratch.ring.shadowed.data() + begin;
   int r = 0;
   for (; r + kStripRows <= rows; r += kStripRows) {
     const std::size_t at = static_cast<std::size_t>(r) * w;
@@ -419,31 +455,37 @@ void Kinect::markProjectorShadows(int row_begin, int row_end, BandScratch& scrat
   }
 }
 
-void Kinect::prepareSourceTermsForRows(int row_begin, int row_end) {
-  SourceTermImages images;
-  images.width = intrinsics_.width;
-  images.height = intrinsics_.height;
-  images.true_depth_m = true_depth_.data();
-  images.cos_incidence = cos_incidence_.data();
-  images.reflectance = reflectance_.data();
-  images.background_w_m2 = background_.data();
-  images.shadowed = shadowed_.data();
-  images.lateral_sigma_px = lateral_sigma_px_.data();
-  images.keep_probability = source_keep_.data();
-  images.noise_sigma_m = source_noise_sigma_m_.data();
-  sourceTermsForRows(images, angle_tables_, source_constants_, row_begin, row_end);
+void Kinect::prepareSourceTermsForRows(int row_begin, int row_end, BandScratch& scratch) const {
+  TermRing& ring = scratch.ring;
+  const int height = intrinsics_.height;
+  for (int v = row_begin; v < row_end; ++v) {
+    const std::size_t at = ringOffset(v);
+    SourceTermRow row;
+    row.width = intrinsics_.width;
+    row.true_depth_m = ring.true_depth.data() + at;
+    row.true_depth_above_m = ring.true_depth.data() + (v > 0 ? ringOffset(v - 1) : at);
+    row.true_depth_below_m = ring.true_depth.data() + (v + 1 < height ? ringOffset(v + 1) : at);
+    row.cos_incidence = ring.cos_incidence.data() + at;
+    row.reflectance = ring.reflectance.data() + at;
+    row.background_w_m2 = ring.background.data() + at;
+    row.shadowed = ring.shadowed.data() + at;
+    row.lateral_sigma_px = ring.lateral_sigma_px.data() + at;
+    row.keep_probability = ring.keep.data() + at;
+    row.noise_sigma_m = ring.noise_sigma_m.data() + at;
+    sourceTermsForRow(row, angle_tables_, source_constants_);
+  }
 
   if (!sun_blinding_) return;
   // The sun seen through a window blinds the image around it.
   const auto cos_blind = static_cast<float>(std::cos(params_.sun_blind_radius_deg * kDegToRad));
   const auto blind_radius = static_cast<float>(params_.sun_blind_radius_deg * kDegToRad);
   for (int v = row_begin; v < row_end; ++v) {
+    float* keep = ring.keep.data() + ringOffset(v);
     for (int u = 0; u < intrinsics_.width; ++u) {
-      const std::size_t i = static_cast<std::size_t>(v) * intrinsics_.width + u;
       const float c = cameraRay(u, v).dot(sun_direction_camera_);
-      if (c > cos_blind && source_keep_[i] > 0.0f) {
+      if (c > cos_blind && keep[u] > 0.0f) {
         const float fraction = std::acos(std::min(1.0f, c)) / blind_radius;
-        source_keep_[i] *= fraction * fraction;
+        keep[u] *= fraction * fraction;
       }
     }
   }
@@ -454,14 +496,16 @@ Eigen::Vector3f Kinect::cameraRay(int u, int v) const {
 }
 
 void Kinect::applyFaultsToRows(std::uint64_t frame_index, int row_begin, int row_end,
-                               nav::DepthFrame& out, KinectFrameStats& stats) const {
+                               const BandScratch& scratch, nav::DepthFrame& out,
+                               KinectFrameStats& stats) const {
   FaultImages images;
   images.width = intrinsics_.width;
   images.height = intrinsics_.height;
-  images.true_depth_m = true_depth_.data();
-  images.lateral_sigma_px = lateral_sigma_px_.data();
-  images.keep_probability = source_keep_.data();
-  images.noise_sigma_m = source_noise_sigma_m_.data();
+  images.ring_rows = ring_rows_;
+  images.true_depth_m = scratch.ring.true_depth.data();
+  images.lateral_sigma_px = scratch.ring.lateral_sigma_px.data();
+  images.keep_probability = scratch.ring.keep.data();
+  images.noise_sigma_m = scratch.ring.noise_sigma_m.data();
   images.depth_m = out.depth_m.data();
   FaultConstants constants = fault_constants_;
   constants.frame_key = random_.frameKey(frame_index);
@@ -475,27 +519,12 @@ void Kinect::capture(RayCaster& caster, const Eigen::Isometry3d& T_world_base,
   prepareSunBlinding(caster);
   out.intrinsics = intrinsics_;
   out.stamp_s = stamp_s;
-  out.depth_m.resize(surface_id_.size());
+  out.depth_m.resize(static_cast<std::size_t>(intrinsics_.width) * intrinsics_.height);
   forEachBand(params_.threads, intrinsics_.height, kStripRows, [&](int band, int begin, int end) {
     auto& stats = band_stats_[static_cast<std::size_t>(band)];
     stats = {};
     runBand(caster, frame_index, begin, end, scratch_[static_cast<std::size_t>(band)], out, stats);
   });
-  if (params_.threads > 1) {
-    // The rows beside band boundaries, which read rows of the neighbouring band: pass 1 for all
-    // of them first, since pass 2 reads pass 1's terms across the boundary.
-    forEachBand(params_.threads, intrinsics_.height, kStripRows, [&](int band, int begin, int end) {
-      const BandScratch& scratch = scratch_[static_cast<std::size_t>(band)];
-      prepareSourceTermsForRows(begin, scratch.source_rows.first);
-      prepareSourceTermsForRows(scratch.source_rows.second, end);
-    });
-    forEachBand(params_.threads, intrinsics_.height, kStripRows, [&](int band, int begin, int end) {
-      const BandScratch& scratch = scratch_[static_cast<std::size_t>(band)];
-      auto& stats = band_stats_[static_cast<std::size_t>(band)];
-      applyFaultsToRows(frame_index, begin, scratch.fault_rows.first, out, stats);
-      applyFaultsToRows(frame_index, scratch.fault_rows.second, end, out, stats);
-    });
-  }
   stats_ = {};
   for (const auto& s : band_stats_) stats_ += s;
 }

@@ -3,7 +3,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cstdint>
-#include <utility>
 #include <vector>
 
 #include "nav/camera_mount.h"
@@ -86,8 +85,12 @@ class Kinect {
   [[nodiscard]] const KinectParams& params() const { return params_; }
   [[nodiscard]] const nav::CameraMount& mount() const { return mount_; }
   [[nodiscard]] const nav::CameraIntrinsics& intrinsics() const { return intrinsics_; }
-  /// Per-pixel ground truth of the last frame, before any fault: the id of the surface each
-  /// nominal ray met first (-1: none).
+  /// Keeps the per-pixel ground truth below for each frame captured from now on (`false` stops
+  /// it). Off by default: a frame's passes hold their per-pixel state for a few rows at a time,
+  /// and whole images of it cost memory traffic that a trial does not need.
+  void recordGroundTruth(bool on);
+  /// Per-pixel ground truth of the last frame captured while recording (empty before), before any
+  /// fault: the id of the surface each nominal ray met first (-1: none).
   [[nodiscard]] const std::vector<std::int32_t>& lastSurfaceIds() const { return surface_id_; }
   /// True z-depth per pixel of the last frame (NaN: no surface).
   [[nodiscard]] const std::vector<float>& lastTrueDepth() const { return true_depth_; }
@@ -110,11 +113,18 @@ class Kinect {
   // The row-local steps of runBand, run strip by strip.
   void castAndDescribeRows(RayCaster& caster, int row_begin, int row_end, BandScratch& scratch);
   void collectSunQueries(int row_begin, int row_end, BandScratch& scratch) const;
-  void markProjectorShadows(int row_begin, int row_end, BandScratch& scratch);
-  void applySunlight(RayCaster& caster, BandScratch& scratch, KinectFrameStats& stats);
-  void prepareSourceTermsForRows(int row_begin, int row_end);
+  void markProjectorShadows(int row_begin, int row_end, BandScratch& scratch) const;
+  // Returns how many of the strip's pixels the sun reaches.
+  int applySunlight(RayCaster& caster, int row_begin, BandScratch& scratch) const;
+  void copyGroundTruth(int row_begin, int row_end, const BandScratch& scratch);
+  void prepareSourceTermsForRows(int row_begin, int row_end, BandScratch& scratch) const;
   void applyFaultsToRows(std::uint64_t frame_index, int row_begin, int row_end,
-                         nav::DepthFrame& out, KinectFrameStats& stats) const;
+                         const BandScratch& scratch, nav::DepthFrame& out,
+                         KinectFrameStats& stats) const;
+  // Where image row v starts in a band's ring of per-pixel terms.
+  [[nodiscard]] std::size_t ringOffset(int v) const {
+    return static_cast<std::size_t>(v & (ring_rows_ - 1)) * intrinsics_.width;
+  }
   // Whether the sun, seen through a window and unblocked, blinds this frame.
   void prepareSunBlinding(RayCaster& caster);
   // The unit ray of pixel (u, v) in the optical frame, as cameraRaysForRows makes it.
@@ -135,27 +145,41 @@ class Kinect {
   // made per strip from these, which is cheaper than reading a whole image of them back.
   std::vector<float> camera_ray_x_;
   std::vector<float> camera_ray_y_;
+  // The ground truth, whole images, while recordGroundTruth is on.
+  bool record_ground_truth_ = false;
   std::vector<std::int32_t> surface_id_;  // what each nominal ray met first; -1 for nothing
   std::vector<float> true_depth_;         // z along the optical axis; NaN for no surface
-  std::vector<float> cos_incidence_;
   std::vector<std::uint8_t> sunlit_;
   std::vector<std::uint8_t> shadowed_;
-  std::vector<float> reflectance_;  // in-band reflectance of the surface hit
-  std::vector<float> background_;   // ambient plus direct sun on the surface point, W/m^2
-  // What each pixel's surface point gives whichever pixel reports it (lateral noise moves pixels
-  // onto their neighbours' points): computed once per point, then gathered.
-  std::vector<float> lateral_sigma_px_;
-  std::vector<float> source_keep_;  // probability of keeping its depth; negative: in shadow
-  std::vector<float> source_noise_sigma_m_;  // axial sigma, raised where the contrast is low
+  // The passes' per-pixel terms for a ring of ring_rows_ image rows (see FaultImages): rows pass
+  // through it strip after strip, kept for as long as a later pass reads them. At VGA it holds 32
+  // rows, about 600 KB, which with a strip's rays and hits stays in a core's L2 cache; whole
+  // images of these terms (10 MB a frame) cost memory traffic that slowed two trials run side by
+  // side most.
+  struct TermRing {
+    std::vector<float> true_depth;  // z along the optical axis; NaN for no surface
+    std::vector<float> cos_incidence;
+    std::vector<float> reflectance;  // in-band reflectance of the surface hit
+    std::vector<float> background;   // ambient plus direct sun on the surface point, W/m^2
+    std::vector<std::uint8_t> shadowed;
+    // What each pixel's surface point gives whichever pixel reports it (lateral noise moves
+    // pixels onto their neighbours' points): computed once per point, then gathered.
+    std::vector<float> lateral_sigma_px;
+    std::vector<float> keep;           // probability of keeping its depth; negative: in shadow
+    std::vector<float> noise_sigma_m;  // axial sigma, raised where the contrast is low
+    void resize(std::size_t pixels);
+  };
   // One band's working state: the current strip's rays and hits (strip-local, reused strip after
-  // strip, so they stay in the cache) and the strip's sun-visibility queries.
+  // strip, so they stay in the cache), the strip's sun-visibility queries, and the band's ring of
+  // per-pixel terms.
   struct BandScratch {
     RayDirections camera_rays;
     RayDirections world_rays;
     HitImage hits;
+    std::vector<std::uint8_t> sunlit;   // per pixel of the strip: whether the sun reaches it
     std::vector<Segment> segments;      // from each queried surface point towards the sun
     std::vector<std::uint8_t> blocked;  // the caster's answers
-    std::vector<std::int32_t> pixel;    // the pixel of each query
+    std::vector<std::int32_t> pixel;    // the pixel of each query, within the strip
     std::vector<float> sun_facing;      // cosine between each queried surface and the sun
     // Per pixel of the strip: whether its surface faces the sun, and its visibility ray's start.
     std::vector<std::uint8_t> sun_facing_pixel;
@@ -169,9 +193,7 @@ class Kinect {
     std::vector<std::uint8_t> sun_crossed;
     std::vector<Eigen::Vector3d> sun_crossings;
     std::vector<float> projector_column;  // the strip's projector columns, row by row
-    // The rows [first, second) the band took through pass 1 and through pass 2 on its own.
-    std::pair<int, int> source_rows{0, 0};
-    std::pair<int, int> fault_rows{0, 0};
+    TermRing ring;
   };
   std::vector<BandScratch> scratch_;
   // Functions of the incidence angle, tabulated over its cosine (see AngleTables).
@@ -182,6 +204,12 @@ class Kinect {
   // The most rows the lateral noise can move a pixel (with a margin), from the lateral sigma
   // table and the Gaussian table's extreme quantile.
   int max_shift_rows_ = 1;
+  // The rows a band works out beyond its own on each side: whole strips covering the rows its
+  // own rows read through the lateral shift, plus the row above or below those for the edge test.
+  int halo_rows_ = kStripRows;
+  // The height of each band's ring: a power of two, enough for the rows still read while a strip
+  // is written (see runBand).
+  int ring_rows_ = kStripRows;
   std::vector<float> angle_lateral_sigma_px_;
   std::vector<float> angle_grazing_keep_;
   std::vector<float> angle_axial_factor_;

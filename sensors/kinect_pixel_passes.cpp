@@ -30,8 +30,9 @@ inline float powBySquaring(float x, int n) {
   return result;
 }
 
-// The arrays of pass 1 as restrict pointers: no output overlaps an input, and saying so is what
-// lets the compiler vectorise (it cannot version a loop with gathers for aliasing).
+// The arrays of pass 1 as restrict pointers, each at its row's first pixel: no output overlaps an
+// input, and saying so is what lets the compiler vectorise (it cannot version a loop with gathers
+// for aliasing).
 struct SourceTermArrays {
   const float* __restrict true_depth_m;
   const float* __restrict cos_incidence;
@@ -147,13 +148,11 @@ void surfaceTermsForPixels(const SurfaceTermImages& in, std::size_t begin, std::
   float* __restrict background = in.background_w_m2;
   std::uint8_t* __restrict shadowed = in.shadowed;
   std::uint8_t* __restrict sunlit = in.sunlit;
-  std::int32_t* __restrict surface_id_out = in.surface_id_out;
   const auto unknown_surface = static_cast<std::uint32_t>(in.surface_count);
   const float ambient = in.ambient_w_m2;
 #pragma omp simd
   for (std::size_t i = begin; i < end; ++i) {
     const std::int32_t id = surface_id[i];
-    surface_id_out[i] = id;
     const bool surface = id >= 0;
     // A miss (-1) wraps to the largest unsigned value, so one min sends misses and unknown ids to
     // the trailing entry (a select in the index would keep the gather from vectorising).
@@ -203,8 +202,8 @@ void sunFacingPoints(const SunFacingImages& in) {
 }
 
 CORRIDOR_VECTOR_CLONES
-void sourceTermsForRows(const SourceTermImages& in, const AngleTables& angles,
-                        const SourceTermConstants& constants, int row_begin, int row_end) {
+void sourceTermsForRow(const SourceTermRow& in, const AngleTables& angles,
+                       const SourceTermConstants& constants) {
   const SourceTermArrays a{
       in.true_depth_m,     in.cos_incidence,        in.reflectance,      in.background_w_m2,
       in.shadowed,         angles.lateral_sigma_px, angles.grazing_keep, angles.axial_angle_factor,
@@ -212,23 +211,20 @@ void sourceTermsForRows(const SourceTermImages& in, const AngleTables& angles,
   const SourceTermConstants c = constants;  // a local copy: no store in the loop can alias it
   const int w = in.width;
   const int n = angles.size;
-  for (int v = row_begin; v < row_end; ++v) {
-    const std::size_t row = static_cast<std::size_t>(v) * w;
-    // The image border has no neighbour beyond it: the pixel stands in for it.
-    const float* __restrict here = a.true_depth_m + row;
-    const float* __restrict up = v > 0 ? here - w : here;
-    const float* __restrict down = v + 1 < in.height ? here + w : here;
-    if (w == 1) {
-      sourceTermsOfPixel(a, n, c, row, here[0], here[0], up[0], down[0]);
-      continue;
-    }
-    sourceTermsOfPixel(a, n, c, row, here[0], here[1], up[0], down[0]);
-#pragma omp simd
-    for (int u = 1; u < w - 1; ++u) {
-      sourceTermsOfPixel(a, n, c, row + u, here[u - 1], here[u + 1], up[u], down[u]);
-    }
-    sourceTermsOfPixel(a, n, c, row + w - 1, here[w - 2], here[w - 1], up[w - 1], down[w - 1]);
+  const float* __restrict here = in.true_depth_m;
+  const float* __restrict up = in.true_depth_above_m;
+  const float* __restrict down = in.true_depth_below_m;
+  // The image's left and right border have no neighbour beyond them: the pixel stands in for it.
+  if (w == 1) {
+    sourceTermsOfPixel(a, n, c, 0, here[0], here[0], up[0], down[0]);
+    return;
   }
+  sourceTermsOfPixel(a, n, c, 0, here[0], here[1], up[0], down[0]);
+#pragma omp simd
+  for (int u = 1; u < w - 1; ++u) {
+    sourceTermsOfPixel(a, n, c, u, here[u - 1], here[u + 1], up[u], down[u]);
+  }
+  sourceTermsOfPixel(a, n, c, w - 1, here[w - 2], here[w - 1], up[w - 1], down[w - 1]);
 }
 
 CORRIDOR_VECTOR_CLONES
@@ -243,6 +239,7 @@ void faultsForRows(const FaultImages& images, const FaultConstants& constants, i
   const float* __restrict gaussian = PixelRandom::gaussianQuantiles();
   const int w = images.width;
   const int h = images.height;
+  const int ring_mask = images.ring_rows - 1;
   const float fb = c.disparity_focal_times_baseline;
   const float step = c.disparity_step_px;
   const float inv_step = 1.0f / step;
@@ -251,18 +248,19 @@ void faultsForRows(const FaultImages& images, const FaultConstants& constants, i
   constexpr float kMaxSteps = 1e9f;  // beyond any real disparity; keeps the int conversion defined
   for (int v = row_begin; v < row_end; ++v) {
     const int row = v * w;  // images are far smaller than 2^31 pixels; int indices gather
+    const int ring_row = (v & ring_mask) * w;
     int valid = 0, no_surface = 0, shadow = 0, dropped = 0, out_of_range = 0;
 #pragma omp simd reduction(+ : valid, no_surface, shadow, dropped, out_of_range)
     for (int u = 0; u < w; ++u) {
       const int i = row + u;
       const std::uint64_t bits = PixelRandom::bits(c.frame_key, static_cast<std::uint64_t>(i));
       // Lateral noise: the pixel reports the surface a little beside its nominal ray.
-      const float lateral = lateral_sigma[i];
+      const float lateral = lateral_sigma[ring_row + u];
       const float du = lateral * gaussian[PixelRandom::gaussianIndex(bits)];
       const float dv = lateral * gaussian[PixelRandom::gaussianIndex(bits >> 16)];
       const int su = std::min(std::max(u + roundToInt(du), 0), w - 1);
       const int sv = std::min(std::max(v + roundToInt(dv), 0), h - 1);
-      const int src = sv * w + su;
+      const int src = (sv & ring_mask) * w + su;
       const float z_true = true_depth[src];
       const float keep = keep_probability[src];
       const bool surface = !std::isnan(z_true);

@@ -26,7 +26,7 @@ Real nguyenAxialSigma(Real z_m, Real angle_factor) {
 /// Kinect class owns the arrays and decides what goes in; these passes only compute.
 ///
 /// Pass 0, surfaceTermsForPixels: the caster's hits as depth, incidence and reflectance images.
-/// Pass 1, sourceTermsForRows: what each pixel's surface point gives whichever pixel reports it
+/// Pass 1, sourceTermsForRow: what each pixel's surface point gives whichever pixel reports it
 /// (the lateral noise moves pixels onto their neighbours' points), computed once per point.
 /// Pass 2, faultsForRows: each output pixel draws its lateral shift, reads the terms of the point
 /// it lands on, and keeps a noisy, quantised depth or loses it for a counted reason.
@@ -68,14 +68,13 @@ struct SurfaceTermImages {
   /// By surface id, surface_count entries, then one more for misses and unknown ids.
   const float* reflectance_by_surface = nullptr;
   int surface_count = 0;
-  float ambient_w_m2 = 0.0f;  ///< the background of every pixel before the sun is added
-  std::int32_t* surface_id_out = nullptr;  ///< out: a copy of surface_id
-  float* true_depth_m = nullptr;           ///< out: z along the optical axis, NaN for no surface
-  float* cos_incidence = nullptr;          ///< out: in [0, 1], 0 for no surface
-  float* reflectance = nullptr;            ///< out
-  float* background_w_m2 = nullptr;        ///< out: the ambient irradiance
-  std::uint8_t* shadowed = nullptr;        ///< out: cleared
-  std::uint8_t* sunlit = nullptr;          ///< out: cleared
+  float ambient_w_m2 = 0.0f;         ///< the background of every pixel before the sun is added
+  float* true_depth_m = nullptr;     ///< out: z along the optical axis, NaN for no surface
+  float* cos_incidence = nullptr;    ///< out: in [0, 1], 0 for no surface
+  float* reflectance = nullptr;      ///< out
+  float* background_w_m2 = nullptr;  ///< out: the ambient irradiance
+  std::uint8_t* shadowed = nullptr;  ///< out: cleared
+  std::uint8_t* sunlit = nullptr;    ///< out: cleared
 };
 
 /// Pass 0 for pixels [begin, end).
@@ -108,19 +107,21 @@ struct AngleTables {
   int size = 0;
 };
 
-/// Inputs and outputs of pass 1. Input arrays cover the whole image (the edge test reads the rows
-/// above and below); outputs are written for the rows asked, for every pixel of them.
-struct SourceTermImages {
+/// Inputs and outputs of pass 1 for one image row of `width` pixels, each pointer at the row's
+/// first pixel. The edge test also reads the true depth of the rows above and below; at the
+/// image's top or bottom, the row itself stands in for the one missing.
+struct SourceTermRow {
   int width = 0;
-  int height = 0;
-  const float* true_depth_m = nullptr;     ///< NaN: no surface
-  const float* cos_incidence = nullptr;    ///< in [0, 1]
-  const float* reflectance = nullptr;      ///< in-band reflectance of the surface hit
-  const float* background_w_m2 = nullptr;  ///< ambient plus direct sun on the surface point
-  const std::uint8_t* shadowed = nullptr;  ///< 1: the projector cannot light the point
-  float* lateral_sigma_px = nullptr;       ///< out: 0 where the pixel has no surface
-  float* keep_probability = nullptr;       ///< out: negative where the projector cannot light it
-  float* noise_sigma_m = nullptr;          ///< out: axial sigma, raised where contrast is low
+  const float* true_depth_m = nullptr;        ///< NaN: no surface
+  const float* true_depth_above_m = nullptr;  ///< the row above's
+  const float* true_depth_below_m = nullptr;  ///< the row below's
+  const float* cos_incidence = nullptr;       ///< in [0, 1]
+  const float* reflectance = nullptr;         ///< in-band reflectance of the surface hit
+  const float* background_w_m2 = nullptr;     ///< ambient plus direct sun on the surface point
+  const std::uint8_t* shadowed = nullptr;     ///< 1: the projector cannot light the point
+  float* lateral_sigma_px = nullptr;          ///< out: 0 where the pixel has no surface
+  float* keep_probability = nullptr;          ///< out: negative where the projector cannot light it
+  float* noise_sigma_m = nullptr;             ///< out: axial sigma, raised where contrast is low
 };
 
 /// The constants of pass 1, the same for every pixel of a frame. Faults are switched off through
@@ -142,15 +143,18 @@ struct SourceTermConstants {
   float axial_sigma_cap = 1e30f;
 };
 
-/// Pass 1 for rows [row_begin, row_end).
-void sourceTermsForRows(const SourceTermImages& images, const AngleTables& angles,
-                        const SourceTermConstants& constants, int row_begin, int row_end);
+/// Pass 1 for one row.
+void sourceTermsForRow(const SourceTermRow& row, const AngleTables& angles,
+                       const SourceTermConstants& constants);
 
-/// Inputs and output of pass 2: the source terms of pass 1 over the whole image, the true depth,
-/// and the frame's output depth (written for the rows asked).
+/// Inputs and output of pass 2. The true depth and pass 1's source terms are held for a ring of
+/// `ring_rows` image rows (a power of two): pixel (u, v) is at (v % ring_rows) * width + u, and a
+/// whole image is a ring at least as tall as it. The output depth is the whole image, written for
+/// the rows asked.
 struct FaultImages {
   int width = 0;
   int height = 0;
+  int ring_rows = 1;
   const float* true_depth_m = nullptr;
   const float* lateral_sigma_px = nullptr;
   const float* keep_probability = nullptr;
@@ -169,7 +173,8 @@ struct FaultConstants {
   float max_depth_m = 4.0f;
 };
 
-/// Pass 2 for rows [row_begin, row_end); adds their pixels to `counts` by the first reason each
+/// Pass 2 for rows [row_begin, row_end), which read the ring's rows up to the lateral noise's
+/// largest shift away; adds their pixels to `counts` by the first reason each
 /// has no depth (all but `sunlit`, which pass 0's caller counts).
 void faultsForRows(const FaultImages& images, const FaultConstants& constants, int row_begin,
                    int row_end, KinectFrameStats& counts);

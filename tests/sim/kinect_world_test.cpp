@@ -128,6 +128,7 @@ TEST_F(KinectWorldTest, ProjectorShadowLiesBesideTheBoxAwayFromTheProjector) {
   sensors::KinectParams with = noFaults();
   with.faults.projector_shadows = true;
   sensors::Kinect kinect(with, robot_.kinect, 1);
+  kinect.recordGroundTruth(true);
   nav::DepthFrame frame;
   kinect.capture(caster, pose, 0, 0.0, frame);
   const int box = world_.findBody("box_on_path");
@@ -182,6 +183,7 @@ TEST_F(KinectWorldTest, SunlitFloorAtTwoMetresLosesItsDepthInDirectSunOnly) {
     kinect.capture(caster, pose, 0, 0.0, frame);
     // The patch: floor pixels at 1.8-2.2 m that the sun reaches in the direct-sunlight preset.
     sensors::Kinect sun_probe(params, robot_.kinect, 3);
+    sun_probe.recordGroundTruth(true);
     sun_probe.setEnvironment(makeKinectEnvironment(
         world_, loadLighting(kSource + "/scenarios/lighting/direct_sunlight.yaml")));
     nav::DepthFrame unused;
@@ -225,6 +227,7 @@ TEST_F(KinectWorldTest, LowSunSeenThroughAWindowBlindsTheImageAroundIt) {
   auto disc_loss = [&](const sensors::Lighting& light) {
     expected_loss_sum = 0.0;
     sensors::Kinect kinect(params, robot_.kinect, 5);
+    kinect.recordGroundTruth(true);
     kinect.setEnvironment(makeKinectEnvironment(world_, light));
     nav::DepthFrame frame;
     kinect.capture(caster, pose, 0, 0.0, frame);
@@ -284,11 +287,18 @@ class RecordingCaster : public sensors::RayCaster {
     record(std::move(call));
     inner_.occluded(segments, blocked);
   }
-  // The calls so far in a fixed order (bands run concurrently, so arrival order is not).
-  std::vector<std::vector<float>> sortedCalls() {
+  // The distinct calls so far, in a fixed order (bands run concurrently, so arrival order is
+  // not, and a band asks again for the strips of its halo).
+  std::vector<std::vector<float>> distinctCalls() {
     std::vector<std::vector<float>> calls = calls_;
     std::sort(calls.begin(), calls.end());
+    calls.erase(std::unique(calls.begin(), calls.end()), calls.end());
     return calls;
+  }
+  // How many calls so far.
+  std::size_t callCount() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return calls_.size();
   }
 
  private:
@@ -306,19 +316,23 @@ class RecordingCaster : public sensors::RayCaster {
 // other groups may differ in a few pixels, which a single frame rarely shows.
 TEST_F(KinectWorldTest, CasterCallsAreTheSameWhateverTheThreadCount) {
   EmbreeRayCaster embree(world_);
+  std::size_t call_count = 0;
   auto calls = [&](int threads) {
     RecordingCaster caster(embree);
     nav::DepthFrame frame;
     EXPECT_GT(captureInDirectSun(caster, threads, frame).sunlit, 0);
-    return caster.sortedCalls();
+    call_count = caster.callCount();
+    return caster.distinctCalls();
   };
   const auto reference = calls(1);
+  EXPECT_EQ(reference.size(), call_count);  // one thread asks nothing twice
   const auto occlusion_calls = std::count_if(reference.begin(), reference.end(),
                                              [](const auto& c) { return c.front() == -1.0f; });
   EXPECT_GT(occlusion_calls, 1);
   for (const int threads : {2, 3, 7, 64}) {
     SCOPED_TRACE(threads);
     const auto many = calls(threads);
+    EXPECT_GT(call_count, reference.size());  // the halos' strips, asked again
     EXPECT_EQ(reference.size(), many.size());
     EXPECT_TRUE(reference == many);
   }
@@ -331,7 +345,7 @@ TEST_F(KinectWorldTest, FrameIsBitIdenticalWhateverTheThreadCount) {
   EXPECT_GT(a.valid, a.pixels / 3);
   EXPECT_GT(a.sunlit, 0);
   // Bands of uneven sizes (7 threads: 8 or 9 strips each), and at 64 threads one 8-row strip a
-  // band (the image has 60), so that many rows lie near a band boundary and take the deferred path.
+  // band (the image has 60), so that many rows lie near a band boundary and read a halo.
   for (const int threads : {2, 3, 7, 64}) {
     SCOPED_TRACE(threads);
     nav::DepthFrame frame;
@@ -348,6 +362,50 @@ TEST_F(KinectWorldTest, FrameIsBitIdenticalWhateverTheThreadCount) {
   }
 }
 
+// With only the lateral noise on, each pixel reports exactly the true depth of a surface point a
+// few pixels away: its own or one the shift moved it onto. The frame's passes keep their terms for
+// a ring of rows, so a ring too short for the shift would hand a pixel the depth of a point
+// farther off; wide shifts (3 px at VGA) make the rows it reads span many strips.
+TEST_F(KinectWorldTest, LateralNoiseReportsOnlyNearbySurfacePoints) {
+  EmbreeRayCaster caster(world_);
+  sensors::KinectParams params = noFaults();
+  params.faults.lateral_noise = true;
+  params.lateral_sigma_vga_px = 3.0;
+  // The widest sigma (the angle term at its 85 deg cap) times the Gaussian table's extreme, and
+  // one pixel for rounding.
+  const int reach = static_cast<int>(std::ceil((3.0 + 0.035 * 17.0) * 3.7)) + 1;
+  for (const int threads : {1, 3}) {
+    SCOPED_TRACE(threads);
+    params.threads = threads;
+    sensors::Kinect kinect(params, robot_.kinect, 7);
+    kinect.recordGroundTruth(true);
+    nav::DepthFrame frame;
+    kinect.capture(caster, basePose(3.5, -0.6, 0.1), 3, 0.0, frame);
+    const auto& k = frame.intrinsics;
+    const std::vector<float>& truth = kinect.lastTrueDepth();
+    ASSERT_EQ(truth.size(), frame.depth_m.size());
+    int moved = 0, far_off = 0, valid = 0;
+    for (int v = 0; v < k.height; ++v) {
+      for (int u = 0; u < k.width; ++u) {
+        const float z = frame.depth_m[static_cast<std::size_t>(v) * k.width + u];
+        if (std::isnan(z)) continue;
+        ++valid;
+        bool found = false;
+        for (int sv = std::max(v - reach, 0); sv <= std::min(v + reach, k.height - 1); ++sv) {
+          for (int su = std::max(u - reach, 0); su <= std::min(u + reach, k.width - 1); ++su) {
+            found = found || truth[static_cast<std::size_t>(sv) * k.width + su] == z;
+          }
+        }
+        far_off += found ? 0 : 1;
+        moved += truth[static_cast<std::size_t>(v) * k.width + u] == z ? 0 : 1;
+      }
+    }
+    EXPECT_GT(valid, k.width * k.height / 2);
+    EXPECT_GT(moved, valid / 4);  // the shift does move most pixels at 3 px
+    EXPECT_EQ(0, far_off);
+  }
+}
+
 TEST_F(KinectWorldTest, PushedBoxMovesInBothCasters) {
   World world(loadWorldSpec(kSource + "/worlds/paper_corridor.yaml"));
   EmbreeRayCaster embree(world);
@@ -357,6 +415,7 @@ TEST_F(KinectWorldTest, PushedBoxMovesInBothCasters) {
   // A fixed camera pose looking at the box from behind the robot's start.
   const Eigen::Isometry3d viewpoint = basePose(3.0, -0.95, 0.0);
   sensors::Kinect kinect(noFaults(), robot_.kinect, 1);
+  kinect.recordGroundTruth(true);
   nav::DepthFrame frame_embree, frame_bullet;
   auto box_depth = [&](sensors::RayCaster& caster, nav::DepthFrame& frame) {
     kinect.capture(caster, viewpoint, 0, 0.0, frame);
