@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# Runs the study tests under ThreadSanitizer and fails on any report: runStudy with one and two
-# threads, sharded and merged (sim_tests Study.*), and the CLI's study, shard and merge round trip
-# (tools_tests ValidateCli.StudyShardsMergeIntoTheUnshardedBytes, whose corridor-sim children are
-# instrumented too). Preset "tsan", build/tsan; builds only the targets those tests need.
+# Runs the multi-threaded tests under ThreadSanitizer and fails on any report: runStudy with one
+# and two threads, sharded and merged (sim_tests Study.*), the Kinect's rows over 2 to 64 threads
+# (sim_tests KinectWorldTest's thread-count tests and the 3-thread lateral-noise frame), and the
+# CLI's study, shard and merge round trip (tools_tests
+# ValidateCli.StudyShardsMergeIntoTheUnshardedBytes, whose corridor-sim children are instrumented
+# too). Preset "tsan", build/tsan; builds only the targets those tests need.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source tools/deps.sh
@@ -15,4 +17,6 @@ export TSAN_OPTIONS="halt_on_error=1 exitcode=66 second_deadlock_stack=1 suppres
 cmake --preset tsan
 cmake --build --preset tsan
 build/tsan/tests/sim_tests --gtest_filter='Study.*'
+build/tsan/tests/sim_tests \
+  --gtest_filter='KinectWorldTest.*WhateverTheThreadCount:KinectWorldTest.LateralNoise*'
 build/tsan/tests/tools_tests --gtest_filter='ValidateCli.StudyShardsMergeIntoTheUnshardedBytes'
