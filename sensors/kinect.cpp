@@ -427,13 +427,7 @@ void Kinect::markProjectorShadows(int row_begin, int row_end, BandScratch& scrat
   column.resize(static_cast<std::size_t>(rows) * w);
   const std::size_t begin = ringOffset(row_begin);
   const float* true_depth = scratch.ring.true_depth.data() + begin;
-  // Where the projector sees each pixel's point, in the camera's columns (NaN: no surface).
-  for (int r = 0; r < rows; ++r) {
-    const std::size_t at = static_cast<std::size_t>(r) * w;
-    for (int u = 0; u < w; ++u) {
-      column[at + u] = static_cast<float>(u) - fb / true_depth[at + u];
-    }
-  }
+  projectorColumns(true_depth, w, static_cast<std::size_t>(rows) * w, fb, column.data());
   const bool projector_right = params_.projector_offset_x_m > 0.0;
   std::uint8_t* shadowed = scratch.ring.shadowed.data() + begin;
   int r = 0;

@@ -202,6 +202,17 @@ void sunFacingPoints(const SunFacingImages& in) {
 }
 
 CORRIDOR_VECTOR_CLONES
+void projectorColumns(const float* true_depth_m, int width, std::size_t count, float fb,
+                      float* column) {
+  const float* __restrict z = true_depth_m;
+  float* __restrict out = column;
+  for (std::size_t at = 0; at < count; at += static_cast<std::size_t>(width)) {
+#pragma omp simd
+    for (int u = 0; u < width; ++u) out[at + u] = static_cast<float>(u) - fb / z[at + u];
+  }
+}
+
+CORRIDOR_VECTOR_CLONES
 void sourceTermsForRow(const SourceTermRow& in, const AngleTables& angles,
                        const SourceTermConstants& constants) {
   const SourceTermArrays a{

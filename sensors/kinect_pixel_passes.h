@@ -98,6 +98,12 @@ struct SunFacingImages {
 /// `normal.cast<double>().dot(sun) > 0` and `origin + distance * ray + offset_m * normal`.
 void sunFacingPoints(const SunFacingImages& images);
 
+/// Where the projector sees each of `count` pixels' points, in the camera's columns: u - fb / z for
+/// the pixel in column u of its `width`-wide row (NaN where z is NaN), `fb` the focal length
+/// times the projector's offset. `true_depth_m` and `column` start at a row's first pixel.
+void projectorColumns(const float* true_depth_m, int width, std::size_t count, float fb,
+                      float* column);
+
 /// Functions of the incidence angle, tabulated over its cosine (acos and pow per pixel would
 /// cost more than the ray casting): `size` entries at cosines k / (size - 1).
 struct AngleTables {
