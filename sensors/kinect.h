@@ -86,8 +86,8 @@ class Kinect {
   [[nodiscard]] const nav::CameraMount& mount() const { return mount_; }
   [[nodiscard]] const nav::CameraIntrinsics& intrinsics() const { return intrinsics_; }
   /// Keeps the per-pixel ground truth below for each frame captured from now on (`false` stops
-  /// it). Off by default: a frame's passes hold their per-pixel state for a few rows at a time,
-  /// and whole images of it cost memory traffic that a trial does not need.
+  /// it and frees the images). Off by default: a frame's passes hold their per-pixel state for a
+  /// few rows at a time, and whole images of it cost memory traffic that a trial does not need.
   void recordGroundTruth(bool on);
   /// Per-pixel ground truth of the last frame captured while recording (empty before), before any
   /// fault: the id of the surface each nominal ray met first (-1: none).
