@@ -180,8 +180,8 @@ struct FaultConstants {
 };
 
 /// Pass 2 for rows [row_begin, row_end), which read the ring's rows up to the lateral noise's
-/// largest shift away; adds their pixels to `counts` by the first reason each
-/// has no depth (all but `sunlit`, which pass 0's caller counts).
+/// largest shift away; adds their pixels to `counts` by the first reason each has no depth (all
+/// but `sunlit`, which the sun-visibility step counts).
 void faultsForRows(const FaultImages& images, const FaultConstants& constants, int row_begin,
                    int row_end, KinectFrameStats& counts);
 

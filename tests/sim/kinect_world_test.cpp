@@ -371,9 +371,10 @@ TEST_F(KinectWorldTest, LateralNoiseReportsOnlyNearbySurfacePoints) {
   sensors::KinectParams params = noFaults();
   params.faults.lateral_noise = true;
   params.lateral_sigma_vga_px = 3.0;
-  // The widest sigma (the angle term at its 85 deg cap) times the Gaussian table's extreme, and
-  // one pixel for rounding.
-  const int reach = static_cast<int>(std::ceil((3.0 + 0.035 * 17.0) * 3.7)) + 1;
+  // The widest sigma (the angle term 0.035 theta / (pi/2 - theta) at its 85 deg cap: 0.035 * 17)
+  // times the Gaussian table's most extreme sample, and one pixel for rounding.
+  const double extreme_sample = -sensors::PixelRandom::gaussianQuantiles()[0];
+  const int reach = static_cast<int>(std::ceil((3.0 + 0.035 * 17.0) * extreme_sample)) + 1;
   for (const int threads : {1, 3}) {
     SCOPED_TRACE(threads);
     params.threads = threads;
