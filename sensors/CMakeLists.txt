@@ -17,5 +17,6 @@ target_link_libraries(corridor_sensors PUBLIC corridor_nav Eigen3::Eigen Threads
 target_compile_options(corridor_sensors PRIVATE -ffp-contract=off)
 # Clang (the fuzz build, under ASan) may decline a `simd` loop and says so as a warning; that is
 # a missed optimisation, not a fault, so it is not an error there.
-set_source_files_properties(kinect_pixel_passes.cpp PROPERTIES COMPILE_OPTIONS
+# The window search towards the sun (lighting.cpp) is written the same way.
+set_source_files_properties(kinect_pixel_passes.cpp lighting.cpp PROPERTIES COMPILE_OPTIONS
   "-O3;-fopenmp-simd;-fno-math-errno;-fno-trapping-math;$<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>")

@@ -338,47 +338,37 @@ void Kinect::collectSunQueries(int row_begin, int row_end, BandScratch& scratch)
   const std::size_t count = static_cast<std::size_t>(row_end - row_begin) * intrinsics_.width;
   const HitImage& hits = scratch.hits;
   const RayDirections& rays = scratch.world_rays;
-  // The surface points facing the sun, just off their surface, in pixel order.
+  // The surface points facing the sun, just off their surface.
   SunFacingImages images;
   images.hits = &hits;
   images.rays = &rays;
   images.origin = T_world_camera_.translation().cast<float>();
   images.offset_m = kSurfaceOffsetM;
   images.sun = sun_direction_world_;
-  scratch.sun_facing_pixel.resize(count);
   scratch.sun_start_x.resize(count);
   scratch.sun_start_y.resize(count);
   scratch.sun_start_z.resize(count);
-  images.facing = scratch.sun_facing_pixel.data();
   images.start_x = scratch.sun_start_x.data();
   images.start_y = scratch.sun_start_y.data();
   images.start_z = scratch.sun_start_z.data();
   sunFacingPoints(images);
-  // Compacted without a branch (facing and not alternate too often for a predictor): every pixel
-  // writes the next slot, and only a facing one keeps it.
-  scratch.sun_starts.resize(count);
-  scratch.sun_pixels.resize(count);
-  const std::uint8_t* is_facing = scratch.sun_facing_pixel.data();
-  const float* x = scratch.sun_start_x.data();
-  const float* y = scratch.sun_start_y.data();
-  const float* z = scratch.sun_start_z.data();
-  Eigen::Vector3d* starts = scratch.sun_starts.data();
-  std::int32_t* pixels = scratch.sun_pixels.data();
-  std::size_t facing = 0;
+  // Those whose ray to the sun leaves through a window are queried, in pixel order.
+  scratch.sun_crossed.resize(count);
+  scratch.sun_crossing_x.resize(count);
+  scratch.sun_crossing_y.resize(count);
+  scratch.sun_crossing_z.resize(count);
+  const WindowsTowards::Crossings crossings{
+      scratch.sun_crossed.data(), scratch.sun_crossing_x.data(), scratch.sun_crossing_y.data(),
+      scratch.sun_crossing_z.data()};
+  sun_windows_.firstCrossings({count, images.start_x, images.start_y, images.start_z}, crossings);
   for (std::size_t k = 0; k < count; ++k) {
-    starts[facing] = Eigen::Vector3d(x[k], y[k], z[k]);
-    pixels[facing] = static_cast<std::int32_t>(k);
-    facing += is_facing[k];
-  }
-  scratch.sun_starts.resize(facing);
-  scratch.sun_pixels.resize(facing);
-  // Those whose ray to the sun leaves through a window are queried.
-  sun_windows_.firstCrossings(scratch.sun_starts, scratch.sun_crossed, scratch.sun_crossings);
-  for (std::size_t j = 0; j < scratch.sun_starts.size(); ++j) {
-    if (scratch.sun_crossed[j] == 0) continue;
-    const auto k = static_cast<std::size_t>(scratch.sun_pixels[j]);
-    scratch.segments.push_back(
-        {scratch.sun_starts[j].cast<float>(), scratch.sun_crossings[j].cast<float>()});
+    if (crossings.crossed[k] == 0) continue;
+    scratch.segments.push_back({Eigen::Vector3f(static_cast<float>(images.start_x[k]),
+                                                static_cast<float>(images.start_y[k]),
+                                                static_cast<float>(images.start_z[k])),
+                                Eigen::Vector3f(static_cast<float>(crossings.at_x[k]),
+                                                static_cast<float>(crossings.at_y[k]),
+                                                static_cast<float>(crossings.at_z[k]))});
     scratch.pixel.push_back(static_cast<std::int32_t>(k));
     scratch.sun_facing.push_back(hits.normal_x[k] * sun_direction.x() +
                                  hits.normal_y[k] * sun_direction.y() +

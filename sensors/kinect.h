@@ -181,17 +181,15 @@ class Kinect {
     std::vector<std::uint8_t> blocked;  // the caster's answers
     std::vector<std::int32_t> pixel;    // the pixel of each query, within the strip
     std::vector<float> sun_facing;      // cosine between each queried surface and the sun
-    // Per pixel of the strip: whether its surface faces the sun, and its visibility ray's start.
-    std::vector<std::uint8_t> sun_facing_pixel;
-    std::vector<float> sun_start_x;
-    std::vector<float> sun_start_y;
-    std::vector<float> sun_start_z;
-    // The strip's surface points facing the sun (their visibility rays' starts), their pixels
-    // within the strip, and whether and where each ray leaves through a window.
-    std::vector<Eigen::Vector3d> sun_starts;
-    std::vector<std::int32_t> sun_pixels;
+    // Per pixel of the strip: its visibility ray's start (NaN: no surface facing the sun), and
+    // whether and where that ray leaves through a window.
+    std::vector<double> sun_start_x;
+    std::vector<double> sun_start_y;
+    std::vector<double> sun_start_z;
     std::vector<std::uint8_t> sun_crossed;
-    std::vector<Eigen::Vector3d> sun_crossings;
+    std::vector<double> sun_crossing_x;
+    std::vector<double> sun_crossing_y;
+    std::vector<double> sun_crossing_z;
     std::vector<float> projector_column;  // the strip's projector columns, row by row
     TermRing ring;
   };

@@ -13,6 +13,7 @@ namespace corridor::sensors {
 namespace {
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+constexpr double kNaNDouble = std::numeric_limits<double>::quiet_NaN();
 
 // Every pixel's arithmetic is unconditional and switched-off faults are neutral values (a product
 // with 1.0f, a sum with 0.0f, a min or max with a bound are exact), so that the loops below have
@@ -180,10 +181,9 @@ void sunFacingPoints(const SunFacingImages& in) {
   const float* __restrict ray_x = in.rays->x.data();
   const float* __restrict ray_y = in.rays->y.data();
   const float* __restrict ray_z = in.rays->z.data();
-  std::uint8_t* __restrict facing = in.facing;
-  float* __restrict start_x = in.start_x;
-  float* __restrict start_y = in.start_y;
-  float* __restrict start_z = in.start_z;
+  double* __restrict start_x = in.start_x;
+  double* __restrict start_y = in.start_y;
+  double* __restrict start_z = in.start_z;
   const float ox = in.origin.x(), oy = in.origin.y(), oz = in.origin.z();
   const float offset = in.offset_m;
   const double sx = in.sun.x(), sy = in.sun.y(), sz = in.sun.z();
@@ -193,11 +193,14 @@ void sunFacingPoints(const SunFacingImages& in) {
     const double towards_sun =
         (static_cast<double>(normal_x[k]) * sx + static_cast<double>(normal_y[k]) * sy) +
         static_cast<double>(normal_z[k]) * sz;
-    facing[k] = (surface_id[k] >= 0) & (towards_sun > 0.0);
+    const bool facing = (surface_id[k] >= 0) & (towards_sun > 0.0);
     const float d = distance[k];
-    start_x[k] = (ox + d * ray_x[k]) + offset * normal_x[k];
-    start_y[k] = (oy + d * ray_y[k]) + offset * normal_y[k];
-    start_z[k] = (oz + d * ray_z[k]) + offset * normal_z[k];
+    const float x = (ox + d * ray_x[k]) + offset * normal_x[k];
+    const float y = (oy + d * ray_y[k]) + offset * normal_y[k];
+    const float z = (oz + d * ray_z[k]) + offset * normal_z[k];
+    start_x[k] = facing ? x : kNaNDouble;
+    start_y[k] = facing ? y : kNaNDouble;
+    start_z[k] = facing ? z : kNaNDouble;
   }
 }
 

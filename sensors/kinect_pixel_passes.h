@@ -87,11 +87,12 @@ struct SunFacingImages {
   Eigen::Vector3f origin = Eigen::Vector3f::Zero();  ///< the rays' origin
   float offset_m = 0.0f;  ///< how far the visibility rays start off their surface
   Eigen::Vector3d sun = Eigen::Vector3d::UnitZ();  ///< unit, towards the sun
-  std::uint8_t* facing = nullptr;  ///< out: 1 where a surface was hit and faces the sun
-  /// Out: origin + distance * ray + offset_m * normal, the start of the pixel's visibility ray.
-  float* start_x = nullptr;
-  float* start_y = nullptr;
-  float* start_z = nullptr;
+  /// Out: origin + distance * ray + offset_m * normal, the start of the pixel's visibility ray,
+  /// computed in float and held as double (for the window search, which works in double); NaN
+  /// where no surface was hit or the surface does not face the sun.
+  double* start_x = nullptr;
+  double* start_y = nullptr;
+  double* start_z = nullptr;
 };
 
 /// The sun-facing pass for the strip's pixels: the same values, bit for bit, as Eigen gives for

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+
+#include "sensors/vector_clones.h"
 
 namespace corridor::sensors {
 
@@ -55,7 +58,8 @@ WindowsTowards::WindowsTowards(const std::vector<WindowOpening>& windows,
     auto gradient = [&](const Eigen::Vector3d& edge) -> Eigen::Vector3d {
       return (edge - (direction.dot(edge) / towards) * window.outward) / edge.squaredNorm();
     };
-    facing_.push_back({window, gradient(window.edge_a), gradient(window.edge_b)});
+    facing_.push_back({window, gradient(window.edge_a), gradient(window.edge_b), towards,
+                       window.edge_a.squaredNorm(), window.edge_b.squaredNorm()});
   }
 }
 
@@ -90,6 +94,74 @@ bool rangesMayCross(std::pair<double, double> a, std::pair<double, double> b) {
   return a.second >= -kMargin && a.first <= 1.0 + kMargin && b.second >= -kMargin &&
          b.first <= 1.0 + kMargin;
 }
+
+// The bounding box of points [begin, end) that are asked about (not NaN); empty (lo > hi) when
+// there is none. The extremes are selects of values (`v < m ? v : m`, false for NaN), which
+// vectorise as a reduction where std::min, a select between references, keeps the loop scalar.
+CORRIDOR_VECTOR_CLONES_AVX2
+void askedBounds(const WindowsTowards::Points& points, std::size_t begin, std::size_t end,
+                 Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  const double* __restrict x = points.x;
+  const double* __restrict y = points.y;
+  const double* __restrict z = points.z;
+  double lo_x = kInfinity, lo_y = kInfinity, lo_z = kInfinity;
+  double hi_x = -kInfinity, hi_y = -kInfinity, hi_z = -kInfinity;
+#pragma omp simd reduction(min : lo_x, lo_y, lo_z) reduction(max : hi_x, hi_y, hi_z)
+  for (std::size_t i = begin; i < end; ++i) {
+    lo_x = x[i] < lo_x ? x[i] : lo_x;
+    lo_y = y[i] < lo_y ? y[i] : lo_y;
+    lo_z = z[i] < lo_z ? z[i] : lo_z;
+    hi_x = x[i] > hi_x ? x[i] : hi_x;
+    hi_y = y[i] > hi_y ? y[i] : hi_y;
+    hi_z = z[i] > hi_z ? z[i] : hi_z;
+  }
+  lo = {lo_x, lo_y, lo_z};
+  hi = {hi_x, hi_y, hi_z};
+}
+
+// One window and the sun's direction, as the scalars crossing() works with.
+struct CrossingConstants {
+  double dx, dy, dz;  // direction
+  double cx, cy, cz;  // corner
+  double ox, oy, oz;  // outward
+  double ax, ay, az;  // edge_a
+  double bx, by, bz;  // edge_b
+  double towards, edge_a_squared, edge_b_squared;
+};
+
+// crossing() for points [begin, end) that no earlier window took, on all of them at once: the
+// same IEEE operations in the same order as crossing() and the Eigen expressions it is written
+// with (a 3-vector's dot product and squared norm sum left to right: (p0 + p1) + p2), without
+// its early returns, whose conditions become part of the answer. A NaN point makes t NaN, and
+// every comparison with it false: it is never taken.
+CORRIDOR_VECTOR_CLONES
+void crossWindow(const CrossingConstants& constants, const WindowsTowards::Points& points,
+                 std::size_t begin, std::size_t end, const WindowsTowards::Crossings& out) {
+  const CrossingConstants c = constants;  // a local copy: no store in the loop can alias it
+  const double* __restrict x = points.x;
+  const double* __restrict y = points.y;
+  const double* __restrict z = points.z;
+  std::uint8_t* __restrict crossed = out.crossed;
+  double* __restrict at_x = out.at_x;
+  double* __restrict at_y = out.at_y;
+  double* __restrict at_z = out.at_z;
+#pragma omp simd
+  for (std::size_t i = begin; i < end; ++i) {
+    const double px = x[i], py = y[i], pz = z[i];
+    const double t = (((c.cx - px) * c.ox + (c.cy - py) * c.oy) + (c.cz - pz) * c.oz) / c.towards;
+    const double qx = px + t * c.dx, qy = py + t * c.dy, qz = pz + t * c.dz;
+    const double lx = qx - c.cx, ly = qy - c.cy, lz = qz - c.cz;
+    const double a = ((lx * c.ax + ly * c.ay) + lz * c.az) / c.edge_a_squared;
+    const double b = ((lx * c.bx + ly * c.by) + lz * c.bz) / c.edge_b_squared;
+    const bool takes =
+        (crossed[i] == 0) & (t > 0.0) & (a >= 0.0) & (a <= 1.0) & (b >= 0.0) & (b <= 1.0);
+    crossed[i] = crossed[i] | static_cast<std::uint8_t>(takes);
+    at_x[i] = takes ? qx : at_x[i];
+    at_y[i] = takes ? qy : at_y[i];
+    at_z[i] = takes ? qz : at_z[i];
+  }
+}
 }  // namespace
 
 bool WindowsTowards::crosses(const Facing& f, const Eigen::Vector3d& point,
@@ -106,18 +178,13 @@ bool WindowsTowards::firstCrossing(const Eigen::Vector3d& point, Eigen::Vector3d
   return false;
 }
 
-void WindowsTowards::firstCrossings(std::span<const Eigen::Vector3d> points,
-                                    std::vector<std::uint8_t>& crossed,
-                                    std::vector<Eigen::Vector3d>& at) const {
-  crossed.assign(points.size(), 0);
-  at.resize(points.size());
-  for (std::size_t begin = 0; begin < points.size(); begin += kRunPoints) {
-    const std::size_t end = std::min(points.size(), begin + kRunPoints);
-    Eigen::Vector3d lo = points[begin], hi = points[begin];
-    for (std::size_t i = begin + 1; i < end; ++i) {
-      lo = lo.cwiseMin(points[i]);
-      hi = hi.cwiseMax(points[i]);
-    }
+void WindowsTowards::firstCrossings(const Points& points, const Crossings& out) const {
+  std::fill_n(out.crossed, points.count, std::uint8_t{0});
+  for (std::size_t begin = 0; begin < points.count; begin += kRunPoints) {
+    const std::size_t end = std::min(points.count, begin + kRunPoints);
+    Eigen::Vector3d lo, hi;
+    askedBounds(points, begin, end, lo, hi);
+    if (!(lo.x() <= hi.x())) continue;  // no point of the run is asked about
     // Window by window in their order, each point taking the first that it crosses: the answer
     // of firstCrossing, which tries the windows in the same order.
     for (const Facing& f : facing_) {
@@ -125,9 +192,13 @@ void WindowsTowards::firstCrossings(std::span<const Eigen::Vector3d> points,
                           rangeOver(lo, hi, f.window.corner, f.gradient_b))) {
         continue;
       }
-      for (std::size_t i = begin; i < end; ++i) {
-        if (crossed[i] == 0 && crosses(f, points[i], at[i])) crossed[i] = 1;
-      }
+      const WindowOpening& w = f.window;
+      const CrossingConstants c{direction_.x(),   direction_.y(),  direction_.z(), w.corner.x(),
+                                w.corner.y(),     w.corner.z(),    w.outward.x(),  w.outward.y(),
+                                w.outward.z(),    w.edge_a.x(),    w.edge_a.y(),   w.edge_a.z(),
+                                w.edge_b.x(),     w.edge_b.y(),    w.edge_b.z(),   f.towards,
+                                f.edge_a_squared, f.edge_b_squared};
+      crossWindow(c, points, begin, end, out);
     }
   }
 }

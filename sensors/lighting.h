@@ -1,8 +1,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <cstdint>
-#include <span>
 #include <vector>
 
 namespace corridor::sensors {
@@ -48,18 +48,39 @@ class WindowsTowards {
   /// decides, and where it crosses the first such window (`at`).
   bool firstCrossing(const Eigen::Vector3d& point, Eigen::Vector3d& at) const;
 
-  /// firstCrossing for many points: `crossed[i]` is its answer for `points[i]` and, where it is 1,
-  /// `at[i]` its crossing (both resized). The points go in runs of neighbours (a frame's points in
-  /// pixel order), and a window no point of a run's bounding box can cross is skipped for the run.
-  void firstCrossings(std::span<const Eigen::Vector3d> points, std::vector<std::uint8_t>& crossed,
-                      std::vector<Eigen::Vector3d>& at) const;
+  /// The points of one batch, as coordinate arrays of `count` entries each. A point whose
+  /// coordinates are NaN is not asked about (a pixel without a surface facing the sun).
+  struct Points {
+    std::size_t count = 0;
+    const double* x = nullptr;
+    const double* y = nullptr;
+    const double* z = nullptr;
+  };
+  /// Where the batch's rays leave, as arrays of `count` entries each (written by firstCrossings).
+  struct Crossings {
+    std::uint8_t* crossed = nullptr;  ///< 1 where the point's ray passes through an opening
+    double* at_x = nullptr;           ///< where crossed: its first window's crossing; else as was
+    double* at_y = nullptr;
+    double* at_z = nullptr;
+  };
+
+  /// firstCrossing for the points of a batch: `crossed[i]` is its answer for point i (0 for a
+  /// point not asked about) and, where it is 1, `at[i]` its crossing, bit for bit. The points go
+  /// in runs of neighbours (a strip of pixels in order): a window that no candidate of a run's
+  /// bounding box can cross is skipped for the run, and the others are tried on the whole run at
+  /// once with vector arithmetic.
+  void firstCrossings(const Points& points, const Crossings& out) const;
 
  private:
   // crossing()'s a and b are linear in the point: (point - corner) . gradient.
+  // The rest are crossing()'s own intermediate constants, as it computes them.
   struct Facing {
     WindowOpening window;
     Eigen::Vector3d gradient_a;
     Eigen::Vector3d gradient_b;
+    double towards = 0.0;         // direction . outward
+    double edge_a_squared = 0.0;  // edge_a.squaredNorm()
+    double edge_b_squared = 0.0;
   };
   // Whether the ray from `point` leaves through this window: the two dot products first, then
   // crossing(), which decides and writes `at`.

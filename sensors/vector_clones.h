@@ -18,3 +18,17 @@
 #ifndef CORRIDOR_VECTOR_CLONES
 #define CORRIDOR_VECTOR_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
 #endif
+
+/// CORRIDOR_VECTOR_CLONES_AVX2 is the same without the AVX-512 clone, for a loop that GCC 12
+/// vectorises with -march=x86-64-v4 but not in an arch=x86-64-v4 clone (a min or max reduction
+/// over doubles: the clone stays scalar and branches).
+#if defined(__SANITIZE_THREAD__)
+#define CORRIDOR_VECTOR_CLONES_AVX2
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define CORRIDOR_VECTOR_CLONES_AVX2
+#endif
+#endif
+#ifndef CORRIDOR_VECTOR_CLONES_AVX2
+#define CORRIDOR_VECTOR_CLONES_AVX2 __attribute__((target_clones("avx2", "default")))
+#endif

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -22,6 +23,9 @@ std::vector<WindowOpening> corridorWindows() {
   // A second pane outside the first window, larger than it: rays through both must get the
   // first window's crossing, the first in order.
   windows.push_back({{1.0, 1.6, 0.5}, {3.0, 0.0, 0.0}, {0.0, 0.0, 2.5}, {0.0, 1.0, 0.0}});
+  // A skylight at an angle to every axis: no term of its dot products is zero, so that a sum
+  // taken in another order than crossing()'s shows in the last bits.
+  windows.push_back({{12.3, 1.1, 1.5}, {1.2, -0.9, 0.0}, {0.432, 0.576, -0.96}, {0.48, 0.64, 0.6}});
   return windows;
 }
 
@@ -62,38 +66,55 @@ TEST(WindowsTowards, BatchAndSinglePointSearchesGiveCrossingsAnswers) {
       }
     }
   }
-  std::vector<std::uint8_t> crossed;
-  std::vector<Eigen::Vector3d> at;
-  towards.firstCrossings(points, crossed, at);
-  ASSERT_EQ(crossed.size(), points.size());
-  int crossing_points = 0;
-  for (std::size_t i = 0; i < points.size(); ++i) {
+  // Every third point is not asked about (NaN): it must come out uncrossed whatever its ray does.
+  const std::size_t n = points.size();
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> x(n), y(n), z(n);
+  auto asked = [](std::size_t i) { return i % 3 != 1; };
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = asked(i) ? points[i].x() : kNaN;
+    y[i] = asked(i) ? points[i].y() : kNaN;
+    z[i] = asked(i) ? points[i].z() : kNaN;
+  }
+  std::vector<std::uint8_t> crossed(n, 7);
+  std::vector<double> at_x(n), at_y(n), at_z(n);
+  towards.firstCrossings({n, x.data(), y.data(), z.data()},
+                         {crossed.data(), at_x.data(), at_y.data(), at_z.data()});
+  int crossing_points = 0, not_asked_crossing = 0;
+  for (std::size_t i = 0; i < n; ++i) {
     SCOPED_TRACE(i);
     Eigen::Vector3d expected_at, single_at;
     const bool expected = bruteForce(windows, points[i], direction, expected_at);
     const bool single = towards.firstCrossing(points[i], single_at);
     ASSERT_EQ(expected, single);
+    if (!asked(i)) {
+      ASSERT_EQ(crossed[i], 0);
+      not_asked_crossing += expected;
+      continue;
+    }
     ASSERT_EQ(expected, crossed[i] != 0);
     if (!expected) continue;
     ++crossing_points;
     EXPECT_EQ(expected_at, single_at);
-    EXPECT_EQ(expected_at, at[i]);
+    // Bit for bit, not merely close.
+    EXPECT_EQ(expected_at, Eigen::Vector3d(at_x[i], at_y[i], at_z[i]));
   }
   // Enough of both answers for the comparison to mean something.
   EXPECT_GT(crossing_points, 1000);
-  EXPECT_LT(crossing_points, static_cast<int>(points.size()) - 1000);
+  EXPECT_LT(crossing_points, static_cast<int>(n) - 1000);
+  EXPECT_GT(not_asked_crossing, 100);
 }
 
 TEST(WindowsTowards, NoWindowFacesASunAlongTheCorridor) {
   const auto windows = corridorWindows();
   const WindowsTowards towards(windows, Eigen::Vector3d(1.0, 0.0, 0.0));  // along the corridor
-  std::vector<std::uint8_t> crossed;
-  std::vector<Eigen::Vector3d> at;
-  towards.firstCrossings(std::vector<Eigen::Vector3d>(10, Eigen::Vector3d(3.0, 0.0, 0.0)), crossed,
-                         at);
+  const std::vector<double> x(10, 3.0), y(10, 0.0), z(10, 0.0);
+  std::vector<std::uint8_t> crossed(10, 1);
+  std::vector<double> at(10);
+  towards.firstCrossings({10, x.data(), y.data(), z.data()},
+                         {crossed.data(), at.data(), at.data(), at.data()});
   EXPECT_EQ(std::vector<std::uint8_t>(10, 0), crossed);
-  towards.firstCrossings({}, crossed, at);
-  EXPECT_TRUE(crossed.empty());
+  towards.firstCrossings({}, {});  // no points: nothing is read or written
 }
 
 }  // namespace
