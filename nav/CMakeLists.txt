@@ -21,6 +21,7 @@ add_library(corridor_nav
   perception.cpp
   perception_params.cpp
   perception_status.cpp
+  plane_segmentation.cpp
   skirting_line.cpp
   skirting_line_detector.cpp
   velocity_laws.cpp
@@ -28,9 +29,12 @@ add_library(corridor_nav
 )
 target_include_directories(corridor_nav PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(corridor_nav PUBLIC Eigen3::Eigen PRIVATE corridor_warnings)
-# PCL stays private: only perception.cpp includes it, and no public header names a PCL type.
-target_include_directories(corridor_nav SYSTEM PRIVATE ${CORRIDOR_PCL_INCLUDE_DIR})
-target_link_libraries(corridor_nav PRIVATE ${CORRIDOR_PCL_LIBRARIES})
+# PCL stays private: only perception.cpp and plane_segmentation.cpp include it (and the test of
+# the latter, through this target), and no public header names a PCL type.
+add_library(corridor_pcl INTERFACE)
+target_include_directories(corridor_pcl SYSTEM INTERFACE ${CORRIDOR_PCL_INCLUDE_DIR})
+target_link_libraries(corridor_pcl INTERFACE ${CORRIDOR_PCL_LIBRARIES})
+target_link_libraries(corridor_nav PRIVATE corridor_pcl)
 if(CORRIDOR_SANITIZE OR CORRIDOR_FUZZ)
   # Under AddressSanitizer Eigen stops trusting malloc's 16-byte alignment and switches to its
   # handmade allocator; the prebuilt PCL was compiled trusting it. Eigen's allocator is inline,

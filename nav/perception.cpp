@@ -1,5 +1,5 @@
-// The one translation unit of nav/ that sees PCL: its headers are heavy and its types stay out of
-// every public header.
+// One of the two translation units of nav/ that see PCL (with plane_segmentation.cpp): its
+// headers are heavy and its types stay out of every public header.
 #include "nav/perception.h"
 
 #include <algorithm>
@@ -19,6 +19,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "nav/ground_transform.h"
+#include "nav/plane_segmentation.h"
 
 namespace corridor::nav {
 namespace {
@@ -86,7 +87,7 @@ struct Perception::Impl {
   Cloud::Ptr sampled;
   Cloud::Ptr voxels;
   pcl::VoxelGrid<pcl::PointXYZ> voxel_filter;
-  pcl::SACSegmentation<pcl::PointXYZ> segmentation;
+  PlaneSegmentation segmentation;
   pcl::IndicesPtr remaining;
   pcl::Indices next_remaining;
   pcl::PointIndices plane_inliers;

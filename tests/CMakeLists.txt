@@ -25,11 +25,12 @@ corridor_test(nav_tests
     nav/occupancy_grid_test.cpp
     nav/perception_allocation_test.cpp
     nav/perception_test.cpp
+    nav/plane_segmentation_test.cpp
     nav/pose2_test.cpp
     nav/skirting_line_detector_test.cpp
     nav/velocity_laws_test.cpp
     nav/wheel_odometry_test.cpp
-  LIBS corridor_nav)
+  LIBS corridor_nav corridor_pcl)
 corridor_test(sensors_tests SOURCES sensors/kinect_intrinsics_test.cpp sensors/kinect_test.cpp
               sensors/lighting_test.cpp LIBS corridor_sensors)
 corridor_test(sim_tests
