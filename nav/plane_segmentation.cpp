@@ -8,21 +8,51 @@
 
 namespace corridor::nav {
 
+namespace {
+
+// PCL's distance of a point from the plane (a, b, c, d): Eigen's SSE dot product of (a, b, c, d)
+// and (x, y, z, 1), the lane products, then the high half added to the low half, then the two
+// sums: |(a x + c z) + (b y + d 1)|.
+struct PlaneDistance {
+  float a, b, c, d;
+  explicit PlaneDistance(const Eigen::VectorXf& coefficients)
+      : a(coefficients[0]), b(coefficients[1]), c(coefficients[2]), d(coefficients[3]) {}
+  float operator()(const pcl::PointXYZ& p) const {
+    return std::abs((a * p.x + c * p.z) + (b * p.y + d));
+  }
+};
+
+}  // namespace
+
 std::size_t PerpendicularPlaneModel::countWithinDistance(const Eigen::VectorXf& model_coefficients,
                                                          double threshold) const {
   if (!isModelValid(model_coefficients)) return 0;
-  const float a = model_coefficients[0], b = model_coefficients[1], c = model_coefficients[2],
-              d = model_coefficients[3];
+  const PlaneDistance distance(model_coefficients);
   const pcl::PointXYZ* points = input_->points.data();
   std::size_t inliers = 0;
+  // Compared in double, as PCL compares its float distance with the double threshold.
   for (const pcl::index_t i : *indices_) {
-    const pcl::PointXYZ& p = points[i];
-    // Eigen's SSE dot product of (a, b, c, d) and (x, y, z, 1): the lane products, then the
-    // high half added to the low half, then the two sums: (a x + c z) + (b y + d 1).
-    const float distance = (a * p.x + c * p.z) + (b * p.y + d);
-    inliers += static_cast<double>(std::abs(distance)) < threshold ? 1 : 0;
+    inliers += static_cast<double>(distance(points[i])) < threshold ? 1 : 0;
   }
   return inliers;
+}
+
+void PerpendicularPlaneModel::selectWithinDistance(const Eigen::VectorXf& model_coefficients,
+                                                   double threshold, pcl::Indices& inliers) {
+  inliers.clear();
+  if (!isModelValid(model_coefficients)) return;
+  error_sqr_dists_.clear();
+  inliers.reserve(indices_->size());
+  error_sqr_dists_.reserve(indices_->size());
+  const PlaneDistance distance(model_coefficients);
+  const pcl::PointXYZ* points = input_->points.data();
+  for (const pcl::index_t i : *indices_) {
+    const float d = distance(points[i]);
+    if (static_cast<double>(d) < threshold) {
+      inliers.push_back(i);
+      error_sqr_dists_.push_back(static_cast<double>(d));
+    }
+  }
 }
 
 bool PlaneSegmentation::initSACModel(int model_type) {

@@ -11,7 +11,7 @@
 namespace corridor::nav {
 
 /// PCL's perpendicular-plane model (a plane whose normal lies near a given axis) with a faster
-/// inlier count that gives PCL's count exactly. PCL as Debian builds it has no SSE4.1, so
+/// inlier count and selection that give PCL's exactly. PCL as Debian builds it has no SSE4.1, so
 /// RANSAC counts through countWithinDistanceStandard, which builds each point as an Eigen vector
 /// on the stack and reloads it whole: a stalled store-to-load forward per point, most of a
 /// RANSAC iteration. This count does the same float arithmetic on the point's scalars.
@@ -26,6 +26,12 @@ class PerpendicularPlaneModel : public pcl::SampleConsensusModelPerpendicularPla
   /// compared in double.
   [[nodiscard]] std::size_t countWithinDistance(const Eigen::VectorXf& model_coefficients,
                                                 double threshold) const override;
+
+  /// The points within `threshold` of the plane, in index order, and their distances (PCL's
+  /// error_sqr_dists_, which holds distances despite its name), as PCL's selectWithinDistance
+  /// chooses them: the same test as countWithinDistance.
+  void selectWithinDistance(const Eigen::VectorXf& model_coefficients, double threshold,
+                            pcl::Indices& inliers) override;
 };
 
 /// SACSegmentation whose SACMODEL_PERPENDICULAR_PLANE is a PerpendicularPlaneModel, set up as

@@ -72,6 +72,13 @@ TEST(PerpendicularPlaneModel, CountsTheInliersPclCounts) {
     const std::size_t expected = model.PclModel::countWithinDistance(coefficients, kThreshold);
     EXPECT_GT(expected, 1000u);
     ASSERT_EQ(expected, model.countWithinDistance(coefficients, kThreshold));
+    // The selection: the same points, and the same distances (PCL keeps them for its variance).
+    pcl::Indices expected_inliers, inliers;
+    model.PclModel::selectWithinDistance(coefficients, kThreshold, expected_inliers);
+    const double expected_variance = model.computeVariance();
+    model.selectWithinDistance(coefficients, kThreshold, inliers);
+    ASSERT_EQ(expected_inliers, inliers);
+    EXPECT_EQ(expected_variance, model.computeVariance());
   }
   // Points at the threshold's own float: PCL compares in double, and a float comparison would
   // drop them. Such distances need sums of small terms (a plane through the camera, points
@@ -93,11 +100,18 @@ TEST(PerpendicularPlaneModel, CountsTheInliersPclCounts) {
   EXPECT_GT(expected, 100u);
   EXPECT_LT(expected, 1900u);
   EXPECT_EQ(expected, small_model.countWithinDistance(through_camera, kThreshold));
+  pcl::Indices expected_inliers, inliers;
+  small_model.PclModel::selectWithinDistance(through_camera, kThreshold, expected_inliers);
+  small_model.selectWithinDistance(through_camera, kThreshold, inliers);
+  EXPECT_EQ(expected_inliers, inliers);
   // A plane outside the axis constraint (a wall) counts nothing, as PCL's model says.
   Eigen::VectorXf wall(4);
   wall << 1.0f, 0.0f, 0.0f, 1.0f;
   EXPECT_EQ(model.PclModel::countWithinDistance(wall, kThreshold), 0u);
   EXPECT_EQ(model.countWithinDistance(wall, kThreshold), 0u);
+  pcl::Indices wall_inliers{1, 2, 3};
+  model.selectWithinDistance(wall, kThreshold, wall_inliers);
+  EXPECT_TRUE(wall_inliers.empty());
 }
 
 TEST(PlaneSegmentation, FindsThePlanePclFinds) {
