@@ -6,6 +6,7 @@ add_library(corridor_sensors
   kinect_intrinsics.cpp
   lighting.cpp
   pixel_random.cpp
+  projector_shadows.cpp
 )
 target_include_directories(corridor_sensors PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(corridor_sensors PUBLIC corridor_nav Eigen3::Eigen Threads::Threads PRIVATE corridor_warnings)
@@ -17,6 +18,6 @@ target_link_libraries(corridor_sensors PUBLIC corridor_nav Eigen3::Eigen Threads
 target_compile_options(corridor_sensors PRIVATE -ffp-contract=off)
 # Clang (the fuzz build, under ASan) may decline a `simd` loop and says so as a warning; that is
 # a missed optimisation, not a fault, so it is not an error there.
-# The window search towards the sun (lighting.cpp) is written the same way.
-set_source_files_properties(kinect_pixel_passes.cpp lighting.cpp PROPERTIES COMPILE_OPTIONS
+# The window search towards the sun (lighting.cpp) and the shadow sweeps are written the same way.
+set_source_files_properties(kinect_pixel_passes.cpp lighting.cpp projector_shadows.cpp PROPERTIES COMPILE_OPTIONS
   "-O3;-fopenmp-simd;-fno-math-errno;-fno-trapping-math;$<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>")

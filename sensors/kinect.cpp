@@ -9,6 +9,8 @@
 #include <string>
 #include <thread>
 
+#include "sensors/projector_shadows.h"
+
 namespace corridor::sensors {
 
 namespace {
@@ -42,30 +44,6 @@ void forEachBand(int threads, int height, int strip_rows, Fn&& fn) {
   }
   fn(0, 0, first_row(1));
   for (auto& w : workers) w.join();
-}
-
-// The projector-shadow sweep over `Rows` consecutive rows of projector columns (`width` apart)
-// at once: each row's running extreme is a chain of dependent min (or max) operations, and
-// interleaving the rows lets them overlap. Writes 1 to `shadowed` where the projector cannot see
-// the point, 0 elsewhere. The extreme is taken over every point (NaN compares false and leaves
-// it), which equals taking it over the points not in shadow: a point in shadow lies beyond it.
-template <bool kProjectorRight, int Rows>
-void sweepProjectorShadows(const float* column, int width, std::uint8_t* shadowed) {
-  constexpr float kTolerancePx = 1e-3f;
-  constexpr float kStart = kProjectorRight ? std::numeric_limits<float>::infinity()
-                                           : -std::numeric_limits<float>::infinity();
-  float extreme[Rows];
-  for (int r = 0; r < Rows; ++r) extreme[r] = kStart;
-  for (int k = 0; k < width; ++k) {
-    const int u = kProjectorRight ? width - 1 - k : k;
-    for (int r = 0; r < Rows; ++r) {
-      const std::size_t i = static_cast<std::size_t>(r) * width + u;
-      const float c = column[i];
-      const float e = extreme[r];
-      shadowed[i] = kProjectorRight ? c > e + kTolerancePx : c < e - kTolerancePx;
-      extreme[r] = kProjectorRight ? (c < e ? c : e) : (c > e ? c : e);
-    }
-  }
 }
 
 }  // namespace
@@ -158,7 +136,10 @@ Kinect::Kinect(const KinectParams& params, const nav::CameraMount& mount, std::u
   ring_rows_ =
       static_cast<int>(std::bit_ceil(static_cast<unsigned>(2 * max_shift_rows_ + kStripRows + 1)));
   const auto ring_pixels = static_cast<std::size_t>(ring_rows_) * intrinsics_.width;
-  for (BandScratch& scratch : scratch_) scratch.ring.resize(ring_pixels);
+  for (BandScratch& scratch : scratch_) {
+    scratch.ring.resize(ring_pixels);
+    scratch.padded_depth.resize(static_cast<std::size_t>(intrinsics_.width) + 2);
+  }
 
   const KinectFaults& f = params_.faults;
   constexpr float kNoCap = std::numeric_limits<float>::infinity();
@@ -294,13 +275,12 @@ void Kinect::castAndDescribeRows(RayCaster& caster, int row_begin, int row_end,
                                  BandScratch& scratch) {
   const int w = intrinsics_.width;
   const std::size_t count = static_cast<std::size_t>(row_end - row_begin) * w;
-  scratch.camera_rays.resize(count);
+  scratch.camera_z.resize(count);
   scratch.world_rays.resize(count);
   scratch.hits.resize(count);
   scratch.sunlit.resize(count);
-  cameraRaysForRows(camera_ray_x_.data(), camera_ray_y_.data(), w, row_begin, row_end,
-                    scratch.camera_rays);
-  rotateDirections(T_world_camera_.linear().cast<float>(), scratch.camera_rays, 0, count,
+  worldRaysForRows(camera_ray_x_.data(), camera_ray_y_.data(), w, row_begin, row_end,
+                   T_world_camera_.linear().cast<float>(), scratch.camera_z.data(),
                    scratch.world_rays);
   caster.castRows(T_world_camera_.translation().cast<float>(), scratch.world_rays, w, scratch.hits);
   // Inputs are the strip's, outputs the ring's from the strip's first pixel on.
@@ -312,7 +292,7 @@ void Kinect::castAndDescribeRows(RayCaster& caster, int row_begin, int row_end,
   images.normal_y = scratch.hits.normal_y.data();
   images.normal_z = scratch.hits.normal_z.data();
   images.surface_id = scratch.hits.surface_id.data();
-  images.camera_z = scratch.camera_rays.z.data();
+  images.camera_z = scratch.camera_z.data();
   images.world_x = scratch.world_rays.x.data();
   images.world_y = scratch.world_rays.y.data();
   images.world_z = scratch.world_rays.z.data();
@@ -407,36 +387,13 @@ void Kinect::copyGroundTruth(int row_begin, int row_end, const BandScratch& scra
 }
 
 void Kinect::markProjectorShadows(int row_begin, int row_end, BandScratch& scratch) const {
-  // Along each row, the projector's epipolar line: sweeping away from the projector, a point
-  // whose projector column falls behind one already passed is hidden from it.
   if (!params_.faults.projector_shadows) return;
-  const int w = intrinsics_.width;
-  const int rows = row_end - row_begin;
-  const auto fb = static_cast<float>(intrinsics_.fx_px * params_.projector_offset_x_m);
-  std::vector<float>& column = scratch.projector_column;
-  column.resize(static_cast<std::size_t>(rows) * w);
   const std::size_t begin = ringOffset(row_begin);
-  const float* true_depth = scratch.ring.true_depth.data() + begin;
-  projectorColumns(true_depth, w, static_cast<std::size_t>(rows) * w, fb, column.data());
-  const bool projector_right = params_.projector_offset_x_m > 0.0;
-  std::uint8_t* shadowed = scratch.ring.shadowed.data() + begin;
-  int r = 0;
-  for (; r + kStripRows <= rows; r += kStripRows) {
-    const std::size_t at = static_cast<std::size_t>(r) * w;
-    if (projector_right) {
-      sweepProjectorShadows<true, kStripRows>(column.data() + at, w, shadowed + at);
-    } else {
-      sweepProjectorShadows<false, kStripRows>(column.data() + at, w, shadowed + at);
-    }
-  }
-  for (; r < rows; ++r) {
-    const std::size_t at = static_cast<std::size_t>(r) * w;
-    if (projector_right) {
-      sweepProjectorShadows<true, 1>(column.data() + at, w, shadowed + at);
-    } else {
-      sweepProjectorShadows<false, 1>(column.data() + at, w, shadowed + at);
-    }
-  }
+  markProjectorShadowRows(scratch.ring.true_depth.data() + begin, intrinsics_.width,
+                          row_end - row_begin,
+                          static_cast<float>(intrinsics_.fx_px * params_.projector_offset_x_m),
+                          params_.projector_offset_x_m > 0.0, scratch.projector_column,
+                          scratch.ring.shadowed.data() + begin);
 }
 
 void Kinect::prepareSourceTermsForRows(int row_begin, int row_end, BandScratch& scratch) const {
@@ -456,6 +413,7 @@ void Kinect::prepareSourceTermsForRows(int row_begin, int row_end, BandScratch& 
     row.lateral_sigma_px = ring.lateral_sigma_px.data() + at;
     row.keep_probability = ring.keep.data() + at;
     row.noise_sigma_m = ring.noise_sigma_m.data() + at;
+    row.padded_depth_scratch = scratch.padded_depth.data();
     sourceTermsForRow(row, angle_tables_, source_constants_);
   }
 

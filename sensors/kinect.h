@@ -127,7 +127,7 @@ class Kinect {
   }
   // Whether the sun, seen through a window and unblocked, blinds this frame.
   void prepareSunBlinding(RayCaster& caster);
-  // The unit ray of pixel (u, v) in the optical frame, as cameraRaysForRows makes it.
+  // The unit ray of pixel (u, v) in the optical frame, as worldRaysForRows makes it.
   [[nodiscard]] Eigen::Vector3f cameraRay(int u, int v) const;
 
   KinectParams params_;
@@ -173,7 +173,7 @@ class Kinect {
   // strip, so they stay in the cache), the strip's sun-visibility queries, and the band's ring of
   // per-pixel terms.
   struct BandScratch {
-    RayDirections camera_rays;
+    std::vector<float> camera_z;  // the unit camera rays' optical-axis components
     RayDirections world_rays;
     HitImage hits;
     std::vector<std::uint8_t> sunlit;   // per pixel of the strip: whether the sun reaches it
@@ -191,6 +191,7 @@ class Kinect {
     std::vector<double> sun_crossing_y;
     std::vector<double> sun_crossing_z;
     std::vector<float> projector_column;  // the strip's projector columns, row by row
+    std::vector<float> padded_depth;      // pass 1's copy of a row's depth (width + 2)
     TermRing ring;
   };
   std::vector<BandScratch> scratch_;

@@ -88,46 +88,31 @@ inline void sourceTermsOfPixel(SourceTermArrays a, int angle_count, SourceTermCo
 }  // namespace
 
 CORRIDOR_VECTOR_CLONES
-void cameraRaysForRows(const float* ray_x, const float* ray_y, int width, int row_begin,
-                       int row_end, RayDirections& out) {
+void worldRaysForRows(const float* ray_x, const float* ray_y, int width, int row_begin, int row_end,
+                      const Eigen::Matrix3f& rotation, float* camera_z, RayDirections& world) {
   const float* __restrict columns = ray_x;
-  float* __restrict out_x = out.x.data();
-  float* __restrict out_y = out.y.data();
-  float* __restrict out_z = out.z.data();
+  float* __restrict out_camera_z = camera_z;
+  float* __restrict out_x = world.x.data();
+  float* __restrict out_y = world.y.data();
+  float* __restrict out_z = world.z.data();
+  const float r00 = rotation(0, 0), r01 = rotation(0, 1), r02 = rotation(0, 2);
+  const float r10 = rotation(1, 0), r11 = rotation(1, 1), r12 = rotation(1, 2);
+  const float r20 = rotation(2, 0), r21 = rotation(2, 1), r22 = rotation(2, 2);
   for (int v = row_begin; v < row_end; ++v) {
     const float y = ray_y[v];
     const auto row = static_cast<std::size_t>(v - row_begin) * width;
 #pragma omp simd
     for (int u = 0; u < width; ++u) {
-      // unitCameraRay, spelt out so that it vectorises.
+      // unitCameraRay, spelt out so that it vectorises, then the rotation, in one pass: the
+      // camera ray never leaves the registers.
       const float x = columns[u];
       const float norm = cameraRayNorm(x, y);
-      out_x[row + u] = x / norm;
-      out_y[row + u] = y / norm;
-      out_z[row + u] = 1.0f / norm;
+      const float cx = x / norm, cy = y / norm, cz = 1.0f / norm;
+      out_camera_z[row + u] = cz;
+      out_x[row + u] = r00 * cx + (r01 * cy + r02 * cz);
+      out_y[row + u] = r10 * cx + (r11 * cy + r12 * cz);
+      out_z[row + u] = r20 * cx + (r21 * cy + r22 * cz);
     }
-  }
-}
-
-CORRIDOR_VECTOR_CLONES
-void rotateDirections(const Eigen::Matrix3f& rotation, const RayDirections& from, std::size_t begin,
-                      std::size_t end, RayDirections& to) {
-  const float* __restrict x = from.x.data();
-  const float* __restrict y = from.y.data();
-  const float* __restrict z = from.z.data();
-  float* __restrict out_x = to.x.data();
-  float* __restrict out_y = to.y.data();
-  float* __restrict out_z = to.z.data();
-  const float r00 = rotation(0, 0), r01 = rotation(0, 1), r02 = rotation(0, 2);
-  const float r10 = rotation(1, 0), r11 = rotation(1, 1), r12 = rotation(1, 2);
-  const float r20 = rotation(2, 0), r21 = rotation(2, 1), r22 = rotation(2, 2);
-  // Summed as Eigen sums a 3-vector's products (its reduction halves the range: a0 + (a1 + a2)),
-  // so the rays are the ones an Eigen product gives.
-#pragma omp simd
-  for (std::size_t i = begin; i < end; ++i) {
-    out_x[i] = r00 * x[i] + (r01 * y[i] + r02 * z[i]);
-    out_y[i] = r10 * x[i] + (r11 * y[i] + r12 * z[i]);
-    out_z[i] = r20 * x[i] + (r21 * y[i] + r22 * z[i]);
   }
 }
 
@@ -225,20 +210,21 @@ void sourceTermsForRow(const SourceTermRow& in, const AngleTables& angles,
   const SourceTermConstants c = constants;  // a local copy: no store in the loop can alias it
   const int w = in.width;
   const int n = angles.size;
-  const float* __restrict here = in.true_depth_m;
   const float* __restrict up = in.true_depth_above_m;
   const float* __restrict down = in.true_depth_below_m;
   // The image's left and right border have no neighbour beyond them: the pixel stands in for it.
-  if (w == 1) {
-    sourceTermsOfPixel(a, n, c, 0, here[0], here[0], up[0], down[0]);
-    return;
-  }
-  sourceTermsOfPixel(a, n, c, 0, here[0], here[1], up[0], down[0]);
+  // A copy of the row with its end pixels repeated beyond its ends gives every pixel, the
+  // border ones too, its left and right neighbour at the same offsets, so that the whole row is
+  // one vector loop (a loop over the inner pixels leaves a scalar remainder on most widths, and
+  // the two border pixels scalar, about a quarter of the pass's time at VGA).
+  float* __restrict padded = in.padded_depth_scratch;
+  padded[0] = in.true_depth_m[0];
+  std::memcpy(padded + 1, in.true_depth_m, sizeof(float) * static_cast<std::size_t>(w));
+  padded[w + 1] = in.true_depth_m[w - 1];
 #pragma omp simd
-  for (int u = 1; u < w - 1; ++u) {
-    sourceTermsOfPixel(a, n, c, u, here[u - 1], here[u + 1], up[u], down[u]);
+  for (int u = 0; u < w; ++u) {
+    sourceTermsOfPixel(a, n, c, u, padded[u], padded[u + 2], up[u], down[u]);
   }
-  sourceTermsOfPixel(a, n, c, w - 1, here[w - 2], here[w - 1], up[w - 1], down[w - 1]);
 }
 
 CORRIDOR_VECTOR_CLONES

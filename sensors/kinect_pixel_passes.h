@@ -41,16 +41,13 @@ inline Eigen::Vector3f unitCameraRay(float x, float y) {
   return {x / norm, y / norm, 1.0f / norm};
 }
 
-/// Writes the unit rays of rows [row_begin, row_end) of a `width`-wide image into `out` (sized
-/// for those rows, indexed from the first): pixel (u, v)'s ray is unitCameraRay(ray_x[u],
-/// ray_y[v]).
-void cameraRaysForRows(const float* ray_x, const float* ray_y, int width, int row_begin,
-                       int row_end, RayDirections& out);
-
-/// Writes `rotation` * `from` into `to` for pixels [begin, end) (both already sized): the rays in
-/// the frame the rotation maps into.
-void rotateDirections(const Eigen::Matrix3f& rotation, const RayDirections& from, std::size_t begin,
-                      std::size_t end, RayDirections& to);
+/// The rays of rows [row_begin, row_end) of a `width`-wide image, indexed from the rows' first
+/// pixel: pixel (u, v)'s unit camera ray is unitCameraRay(ray_x[u], ray_y[v]); its optical-axis
+/// component goes to `camera_z` and the ray turned by `rotation` (into the world) to `world`, the
+/// products summed as Eigen sums a matrix-vector product's (a0 + (a1 + a2)). Both outputs are
+/// already sized; the camera ray itself is not kept.
+void worldRaysForRows(const float* ray_x, const float* ray_y, int width, int row_begin, int row_end,
+                      const Eigen::Matrix3f& rotation, float* camera_z, RayDirections& world);
 
 /// Inputs and outputs of pass 0, whole images indexed by pixel.
 struct SurfaceTermImages {
@@ -129,6 +126,8 @@ struct SourceTermRow {
   float* lateral_sigma_px = nullptr;          ///< out: 0 where the pixel has no surface
   float* keep_probability = nullptr;          ///< out: negative where the projector cannot light it
   float* noise_sigma_m = nullptr;             ///< out: axial sigma, raised where contrast is low
+  /// Scratch of width + 2 floats: the row's depth with its end pixels repeated beyond it.
+  float* padded_depth_scratch = nullptr;
 };
 
 /// The constants of pass 1, the same for every pixel of a frame. Faults are switched off through

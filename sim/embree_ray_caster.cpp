@@ -86,6 +86,23 @@ void readOutPacket(const RTCRayHit16& packet, const int* first_box_of_geometry,
     out.normal_y[k] = hit ? ny * scale : 0.0f;
     out.normal_z[k] = hit ? nz * scale : 0.0f;
   }
+  // Most tiles lie on one box (a wall, the floor): when every lane hit the first lane's box, one
+  // look-up serves them all; otherwise lane by lane.
+  const unsigned first_geometry = packet.hit.geomID[0];
+  const unsigned first_box = packet.hit.primID[0] / kBoxTriangles;
+  const unsigned first_triangle = first_box * kBoxTriangles;
+  int same_box = 1;
+  for (int k = 0; k < kLanes; ++k) {
+    // Unsigned: a triangle below the box's first wraps around and fails too.
+    same_box &= (packet.hit.geomID[k] == first_geometry) &
+                (packet.hit.primID[k] - first_triangle < static_cast<unsigned>(kBoxTriangles));
+  }
+  if (same_box != 0 && first_geometry != RTC_INVALID_GEOMETRY_ID) {
+    const int body =
+        body_of_box[first_box_of_geometry[first_geometry] + static_cast<int>(first_box)];
+    for (int k = 0; k < kLanes; ++k) out.surface[k] = body;
+    return;
+  }
   for (int k = 0; k < kLanes; ++k) {
     const unsigned geometry = packet.hit.geomID[k];
     out.surface[k] = geometry == RTC_INVALID_GEOMETRY_ID
