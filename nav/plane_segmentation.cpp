@@ -1,5 +1,5 @@
-// RANSAC's floor-plane model: PCL's, with an inlier count that does PCL's arithmetic without
-// its per-point stack round trip.
+// RANSAC's floor-plane model: PCL's, with an inlier count and selection that do PCL's arithmetic
+// without its per-point stack round trip.
 #include "nav/plane_segmentation.h"
 
 #include <cmath>

@@ -303,7 +303,6 @@ void Kinect::castAndDescribeRows(RayCaster& caster, int row_begin, int row_end,
   images.cos_incidence = ring.cos_incidence.data() + at;
   images.reflectance = ring.reflectance.data() + at;
   images.background_w_m2 = ring.background.data() + at;
-  images.shadowed = ring.shadowed.data() + at;
   images.sunlit = scratch.sunlit.data();
   surfaceTermsForPixels(images, 0, count);
 }
@@ -387,6 +386,8 @@ void Kinect::copyGroundTruth(int row_begin, int row_end, const BandScratch& scra
 }
 
 void Kinect::markProjectorShadows(int row_begin, int row_end, BandScratch& scratch) const {
+  // The sweep writes every byte of the strip's rows; with the fault off, the ring's shadow bytes
+  // keep the zeros they were made with.
   if (!params_.faults.projector_shadows) return;
   const std::size_t begin = ringOffset(row_begin);
   markProjectorShadowRows(scratch.ring.true_depth.data() + begin, intrinsics_.width,

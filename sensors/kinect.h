@@ -159,9 +159,9 @@ class Kinect {
   struct TermRing {
     std::vector<float> true_depth;  // z along the optical axis; NaN for no surface
     std::vector<float> cos_incidence;
-    std::vector<float> reflectance;  // in-band reflectance of the surface hit
-    std::vector<float> background;   // ambient plus direct sun on the surface point, W/m^2
-    std::vector<std::uint8_t> shadowed;
+    std::vector<float> reflectance;      // in-band reflectance of the surface hit
+    std::vector<float> background;       // ambient plus direct sun on the surface point, W/m^2
+    std::vector<std::uint8_t> shadowed;  // written by the shadow pass only; zeros while it is off
     // What each pixel's surface point gives whichever pixel reports it (lateral noise moves
     // pixels onto their neighbours' points): computed once per point, then gathered.
     std::vector<float> lateral_sigma_px;

@@ -132,7 +132,6 @@ void surfaceTermsForPixels(const SurfaceTermImages& in, std::size_t begin, std::
   float* __restrict cos_incidence = in.cos_incidence;
   float* __restrict reflectance = in.reflectance;
   float* __restrict background = in.background_w_m2;
-  std::uint8_t* __restrict shadowed = in.shadowed;
   std::uint8_t* __restrict sunlit = in.sunlit;
   const auto unknown_surface = static_cast<std::uint32_t>(in.surface_count);
   const float ambient = in.ambient_w_m2;
@@ -150,8 +149,7 @@ void surfaceTermsForPixels(const SurfaceTermImages& in, std::size_t begin, std::
     cos_incidence[i] = std::min(std::max(surface ? -facing : 0.0f, 0.0f), 1.0f);
     background[i] = ambient;
   }
-  // The byte images apart, with a vector width of their own.
-  std::memset(shadowed + begin, 0, end - begin);
+  // The byte image apart, with a vector width of its own.
   std::memset(sunlit + begin, 0, end - begin);
 }
 
@@ -216,7 +214,7 @@ void sourceTermsForRow(const SourceTermRow& in, const AngleTables& angles,
   // A copy of the row with its end pixels repeated beyond its ends gives every pixel, the
   // border ones too, its left and right neighbour at the same offsets, so that the whole row is
   // one vector loop (a loop over the inner pixels leaves a scalar remainder on most widths, and
-  // the two border pixels scalar, about a quarter of the pass's time at VGA).
+  // the two border pixels scalar: about a fifth of the pass's samples at VGA).
   float* __restrict padded = in.padded_depth_scratch;
   padded[0] = in.true_depth_m[0];
   std::memcpy(padded + 1, in.true_depth_m, sizeof(float) * static_cast<std::size_t>(w));

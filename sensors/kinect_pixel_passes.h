@@ -70,7 +70,6 @@ struct SurfaceTermImages {
   float* cos_incidence = nullptr;    ///< out: in [0, 1], 0 for no surface
   float* reflectance = nullptr;      ///< out
   float* background_w_m2 = nullptr;  ///< out: the ambient irradiance
-  std::uint8_t* shadowed = nullptr;  ///< out: cleared
   std::uint8_t* sunlit = nullptr;    ///< out: cleared
 };
 
