@@ -1,6 +1,7 @@
 # The Kinect model. Eigen and nav/ frame types only: no Bullet, no yaml-cpp.
 find_package(Threads REQUIRED)
 add_library(corridor_sensors
+  kernel_paths.cpp
   kinect.cpp
   kinect_pixel_passes.cpp
   kinect_intrinsics.cpp

@@ -87,9 +87,10 @@ inline void sourceTermsOfPixel(SourceTermArrays a, int angle_count, SourceTermCo
 
 }  // namespace
 
-CORRIDOR_VECTOR_CLONES
-void worldRaysForRows(const float* ray_x, const float* ray_y, int width, int row_begin, int row_end,
-                      const Eigen::Matrix3f& rotation, float* camera_z, RayDirections& world) {
+[[gnu::always_inline]] inline void worldRaysForRowsBody(const float* ray_x, const float* ray_y,
+                                                        int width, int row_begin, int row_end,
+                                                        const Eigen::Matrix3f& rotation,
+                                                        float* camera_z, RayDirections& world) {
   const float* __restrict columns = ray_x;
   float* __restrict out_camera_z = camera_z;
   float* __restrict out_x = world.x.data();
@@ -115,9 +116,14 @@ void worldRaysForRows(const float* ray_x, const float* ray_y, int width, int row
     }
   }
 }
+CORRIDOR_VECTOR_KERNEL(worldRaysForRows,
+                       (const float* ray_x, const float* ray_y, int width, int row_begin,
+                        int row_end, const Eigen::Matrix3f& rotation, float* camera_z,
+                        RayDirections& world),
+                       (ray_x, ray_y, width, row_begin, row_end, rotation, camera_z, world))
 
-CORRIDOR_VECTOR_CLONES
-void surfaceTermsForPixels(const SurfaceTermImages& in, std::size_t begin, std::size_t end) {
+[[gnu::always_inline]] inline void surfaceTermsForPixelsBody(const SurfaceTermImages& in,
+                                                             std::size_t begin, std::size_t end) {
   const float* __restrict distance = in.distance_m;
   const float* __restrict normal_x = in.normal_x;
   const float* __restrict normal_y = in.normal_y;
@@ -152,9 +158,11 @@ void surfaceTermsForPixels(const SurfaceTermImages& in, std::size_t begin, std::
   // The byte image apart, with a vector width of its own.
   std::memset(sunlit + begin, 0, end - begin);
 }
+CORRIDOR_VECTOR_KERNEL(surfaceTermsForPixels,
+                       (const SurfaceTermImages& in, std::size_t begin, std::size_t end),
+                       (in, begin, end))
 
-CORRIDOR_VECTOR_CLONES
-void sunFacingPoints(const SunFacingImages& in) {
+[[gnu::always_inline]] inline void sunFacingPointsBody(const SunFacingImages& in) {
   const std::size_t count = in.hits->size();
   const float* __restrict distance = in.hits->distance_m.data();
   const float* __restrict normal_x = in.hits->normal_x.data();
@@ -186,10 +194,11 @@ void sunFacingPoints(const SunFacingImages& in) {
     start_z[k] = facing ? z : kNaNDouble;
   }
 }
+CORRIDOR_VECTOR_KERNEL(sunFacingPoints, (const SunFacingImages& in), (in))
 
-CORRIDOR_VECTOR_CLONES
-void projectorColumns(const float* true_depth_m, int width, std::size_t count, float fb,
-                      float* column) {
+[[gnu::always_inline]] inline void projectorColumnsBody(const float* true_depth_m, int width,
+                                                        std::size_t count, float fb,
+                                                        float* column) {
   const float* __restrict z = true_depth_m;
   float* __restrict out = column;
   for (std::size_t at = 0; at < count; at += static_cast<std::size_t>(width)) {
@@ -197,10 +206,14 @@ void projectorColumns(const float* true_depth_m, int width, std::size_t count, f
     for (int u = 0; u < width; ++u) out[at + u] = static_cast<float>(u) - fb / z[at + u];
   }
 }
+CORRIDOR_VECTOR_KERNEL(projectorColumns,
+                       (const float* true_depth_m, int width, std::size_t count, float fb,
+                        float* column),
+                       (true_depth_m, width, count, fb, column))
 
-CORRIDOR_VECTOR_CLONES
-void sourceTermsForRow(const SourceTermRow& in, const AngleTables& angles,
-                       const SourceTermConstants& constants) {
+[[gnu::always_inline]] inline void sourceTermsForRowBody(const SourceTermRow& in,
+                                                         const AngleTables& angles,
+                                                         const SourceTermConstants& constants) {
   const SourceTermArrays a{
       in.true_depth_m,     in.cos_incidence,        in.reflectance,      in.background_w_m2,
       in.shadowed,         angles.lateral_sigma_px, angles.grazing_keep, angles.axial_angle_factor,
@@ -224,10 +237,14 @@ void sourceTermsForRow(const SourceTermRow& in, const AngleTables& angles,
     sourceTermsOfPixel(a, n, c, u, padded[u], padded[u + 2], up[u], down[u]);
   }
 }
+CORRIDOR_VECTOR_KERNEL(sourceTermsForRow,
+                       (const SourceTermRow& in, const AngleTables& angles,
+                        const SourceTermConstants& constants),
+                       (in, angles, constants))
 
-CORRIDOR_VECTOR_CLONES
-void faultsForRows(const FaultImages& images, const FaultConstants& constants, int row_begin,
-                   int row_end, KinectFrameStats& counts) {
+[[gnu::always_inline]] inline void faultsForRowsBody(const FaultImages& images,
+                                                     const FaultConstants& constants, int row_begin,
+                                                     int row_end, KinectFrameStats& counts) {
   const FaultConstants c = constants;  // a local copy: no store in the loop can alias it
   const float* __restrict true_depth = images.true_depth_m;
   const float* __restrict lateral_sigma = images.lateral_sigma_px;
@@ -288,5 +305,9 @@ void faultsForRows(const FaultImages& images, const FaultConstants& constants, i
     counts.out_of_range += out_of_range;
   }
 }
+CORRIDOR_VECTOR_KERNEL(faultsForRows,
+                       (const FaultImages& images, const FaultConstants& constants, int row_begin,
+                        int row_end, KinectFrameStats& counts),
+                       (images, constants, row_begin, row_end, counts))
 
 }  // namespace corridor::sensors

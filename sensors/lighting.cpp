@@ -98,9 +98,9 @@ bool rangesMayCross(std::pair<double, double> a, std::pair<double, double> b) {
 // The bounding box of points [begin, end) that are asked about (not NaN); empty (lo > hi) when
 // there is none. The extremes are selects of values (`v < m ? v : m`, false for NaN), which
 // vectorise as a reduction where std::min, a select between references, keeps the loop scalar.
-CORRIDOR_VECTOR_CLONES_AVX2
-void askedBounds(const WindowsTowards::Points& points, std::size_t begin, std::size_t end,
-                 Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
+[[gnu::always_inline]] inline void askedBoundsBody(const WindowsTowards::Points& points,
+                                                   std::size_t begin, std::size_t end,
+                                                   Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
   constexpr double kInfinity = std::numeric_limits<double>::infinity();
   const double* __restrict x = points.x;
   const double* __restrict y = points.y;
@@ -119,6 +119,10 @@ void askedBounds(const WindowsTowards::Points& points, std::size_t begin, std::s
   lo = {lo_x, lo_y, lo_z};
   hi = {hi_x, hi_y, hi_z};
 }
+CORRIDOR_VECTOR_KERNEL_AVX2(askedBounds,
+                            (const WindowsTowards::Points& points, std::size_t begin,
+                             std::size_t end, Eigen::Vector3d& lo, Eigen::Vector3d& hi),
+                            (points, begin, end, lo, hi))
 
 // One window and the sun's direction, as the scalars crossing() works with.
 struct CrossingConstants {
@@ -135,9 +139,10 @@ struct CrossingConstants {
 // with (a 3-vector's dot product and squared norm sum left to right: (p0 + p1) + p2), without
 // its early returns, whose conditions become part of the answer. A NaN point makes t NaN, and
 // every comparison with it false: it is never taken.
-CORRIDOR_VECTOR_CLONES
-void crossWindow(const CrossingConstants& constants, const WindowsTowards::Points& points,
-                 std::size_t begin, std::size_t end, const WindowsTowards::Crossings& out) {
+[[gnu::always_inline]] inline void crossWindowBody(const CrossingConstants& constants,
+                                                   const WindowsTowards::Points& points,
+                                                   std::size_t begin, std::size_t end,
+                                                   const WindowsTowards::Crossings& out) {
   const CrossingConstants c = constants;  // a local copy: no store in the loop can alias it
   const double* __restrict x = points.x;
   const double* __restrict y = points.y;
@@ -162,6 +167,11 @@ void crossWindow(const CrossingConstants& constants, const WindowsTowards::Point
     at_z[i] = takes ? qz : at_z[i];
   }
 }
+CORRIDOR_VECTOR_KERNEL(crossWindow,
+                       (const CrossingConstants& constants, const WindowsTowards::Points& points,
+                        std::size_t begin, std::size_t end, const WindowsTowards::Crossings& out),
+                       (constants, points, begin, end, out))
+
 }  // namespace
 
 bool WindowsTowards::crosses(const Facing& f, const Eigen::Vector3d& point,

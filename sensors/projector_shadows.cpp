@@ -8,6 +8,7 @@
 #include <cstring>
 #include <limits>
 
+#include "sensors/kernel_paths.h"
 #include "sensors/kinect_pixel_passes.h"
 
 namespace corridor::sensors {
@@ -130,10 +131,6 @@ CORRIDOR_SHADOWS_AVX2 void sweepEightRowsAvx2(const float* true_depth, int width
   }
 }
 
-bool cpuRunsAvx2() {
-  static const bool runs = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("bmi2");
-  return runs;
-}
 #endif
 
 }  // namespace
@@ -143,7 +140,7 @@ void markProjectorShadowRows(const float* true_depth_m, int width, int rows, flo
                              std::uint8_t* shadowed, ShadowCode code) {
   int done = 0;
 #if defined(__x86_64__)
-  if (code == ShadowCode::kBest && width % 8 == 0 && cpuRunsAvx2()) {
+  if (code == ShadowCode::kBest && width % 8 == 0 && vectorIsa() != VectorIsa::kBaseline) {
     for (; done + 8 <= rows; done += 8) {
       const std::size_t at = static_cast<std::size_t>(done) * width;
       if (projector_right) {

@@ -31,6 +31,7 @@ add_library(corridor_sim
   depth_png.cpp
   drive_limiter.cpp
   embree_ray_caster.cpp
+  exact_box.cpp
   kinect_environment.cpp
   navigator_record_json.cpp
   pioneer.cpp
@@ -56,3 +57,5 @@ add_subdirectory(render)
 # same values in every clone.
 set_source_files_properties(embree_ray_caster.cpp PROPERTIES COMPILE_OPTIONS
   "-O3;-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
+# The exact box tests decide every pixel: no FMA, so that every CPU gives the same bits.
+set_source_files_properties(exact_box.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

@@ -9,7 +9,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "sensors/vector_clones.h"
+#include "sensors/kernel_paths.h"
+#include "sim/exact_box.h"
 #include "sim/solid_mesh.h"
 
 namespace corridor::sim {
@@ -20,6 +21,12 @@ constexpr int kLanes = kTile * kTile;
 constexpr int kStreamTiles = 16;  // tiles per rtcIntersectNM call
 // Segments stop this fraction short of their end so the target surface itself does not count.
 constexpr float kSegmentEndFraction = 1.0f - 1e-4f;
+// Embree's meshes are the boxes grown by this much on every side. Embree only proposes
+// candidates; each is decided by the exact test of sim/exact_box.h, so that no answer depends on
+// the kernels Embree picks for the CPU (their float errors near an edge are about 1e-5 m in a
+// 15 m corridor): any box a ray meets exactly, its grown mesh meets for certain, at least this
+// much earlier along the ray.
+constexpr double kCandidateGrowthM = 2e-4;
 
 // The pixels of one tile: its first column and row, and how many of each lie inside the rows
 // being cast (a tile at the image's right or bottom edge may be cut).
@@ -70,45 +77,87 @@ void loadTile(const sensors::RayDirections& directions, int width, const TileBou
   }
 }
 
-// The packet's hits as distances, unit normals facing back along the rays, and body ids, for all
-// lanes at once (the packet is structure-of-arrays, so the first loop vectorises).
-CORRIDOR_VECTOR_CLONES
-void readOutPacket(const RTCRayHit16& packet, const int* first_box_of_geometry,
-                   const int* body_of_box, TileHits& out) {
-  for (int k = 0; k < kLanes; ++k) {
-    const bool hit = packet.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
-    const float nx = packet.hit.Ng_x[k], ny = packet.hit.Ng_y[k], nz = packet.hit.Ng_z[k];
-    const float facing =
-        nx * packet.ray.dir_x[k] + ny * packet.ray.dir_y[k] + nz * packet.ray.dir_z[k];
-    const float scale = (facing > 0.0f ? -1.0f : 1.0f) / std::sqrt(nx * nx + ny * ny + nz * nz);
-    out.distance[k] = hit ? packet.ray.tfar[k] : sensors::HitImage::kMissDistance;
-    out.normal_x[k] = hit ? nx * scale : 0.0f;
-    out.normal_y[k] = hit ? ny * scale : 0.0f;
-    out.normal_z[k] = hit ? nz * scale : 0.0f;
+// The nearest exact hit of one ray of a call so far.
+struct NearestHit {
+  double distance = std::numeric_limits<double>::infinity();
+  int box = -1;
+  int last_tested = -1;
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+};
+
+// What the filters need: Embree hands them the context, which comes first, so they can reach the
+// rest.
+struct CastContext {
+  RTCIntersectContext embree;
+  const ExactBox* boxes = nullptr;
+  const int* first_box_of_geometry = nullptr;
+  NearestHit* nearest = nullptr;  // by ray id
+};
+
+int candidateBox(const CastContext& context, RTCHitN* hit, unsigned n, unsigned i) {
+  return context.first_box_of_geometry[RTCHitN_geomID(hit, n, i)] +
+         static_cast<int>(RTCHitN_primID(hit, n, i) / kBoxTriangles);
+}
+
+Eigen::Vector3d rayOrigin(RTCRayN* ray, unsigned n, unsigned i) {
+  return {RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i)};
+}
+
+Eigen::Vector3d rayDirection(RTCRayN* ray, unsigned n, unsigned i) {
+  return {RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i)};
+}
+
+// Intersection filter: tests each candidate box exactly and keeps the nearest exact hit (the
+// lower box on a tie). A candidate nearer than that hit is rejected, so that Embree keeps looking;
+// one at or beyond it is accepted with the ray cut back to it, which loses nothing: a box met
+// exactly before the nearest hit is proposed before it too.
+void keepNearestExactHit(const RTCFilterFunctionNArguments* args) {
+  const auto& context = *reinterpret_cast<const CastContext*>(args->context);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] == 0) continue;
+    NearestHit& nearest = context.nearest[RTCRayN_id(args->ray, args->N, i)];
+    const int box = candidateBox(context, args->hit, args->N, i);
+    if (box != nearest.last_tested) {
+      nearest.last_tested = box;
+      ExactBoxHit hit;
+      const bool nearer = rayMeetsBox(context.boxes[box], rayOrigin(args->ray, args->N, i),
+                                      rayDirection(args->ray, args->N, i), hit) &&
+                          (hit.distance < nearest.distance ||
+                           (hit.distance == nearest.distance && box < nearest.box));
+      if (nearer) nearest = {hit.distance, box, box, hit.normal};
+    }
+    float& candidate_distance = RTCRayN_tfar(args->ray, args->N, i);
+    if (nearest.distance <= candidate_distance) {
+      candidate_distance = static_cast<float>(nearest.distance);
+    } else {
+      args->valid[i] = 0;
+    }
   }
-  // Most tiles lie on one box (a wall, the floor): when every lane hit the first lane's box, one
-  // look-up serves them all; otherwise lane by lane.
-  const unsigned first_geometry = packet.hit.geomID[0];
-  const unsigned first_box = packet.hit.primID[0] / kBoxTriangles;
-  const unsigned first_triangle = first_box * kBoxTriangles;
-  int same_box = 1;
-  for (int k = 0; k < kLanes; ++k) {
-    // Unsigned: a triangle below the box's first wraps around and fails too.
-    same_box &= (packet.hit.geomID[k] == first_geometry) &
-                (packet.hit.primID[k] - first_triangle < static_cast<unsigned>(kBoxTriangles));
+}
+
+// Occlusion filter: a candidate blocks a segment only when the exact box's surface crosses it.
+void blockOnExactCrossing(const RTCFilterFunctionNArguments* args) {
+  const auto& context = *reinterpret_cast<const CastContext*>(args->context);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] == 0) continue;
+    const ExactBox& box = context.boxes[candidateBox(context, args->hit, args->N, i)];
+    if (!segmentCrossesBox(box, rayOrigin(args->ray, args->N, i),
+                           rayDirection(args->ray, args->N, i), kSegmentEndFraction)) {
+      args->valid[i] = 0;
+    }
   }
-  if (same_box != 0 && first_geometry != RTC_INVALID_GEOMETRY_ID) {
-    const int body =
-        body_of_box[first_box_of_geometry[first_geometry] + static_cast<int>(first_box)];
-    for (int k = 0; k < kLanes; ++k) out.surface[k] = body;
-    return;
-  }
+}
+
+// A tile's results by lane from the nearest exact hits of its rays.
+void readOutTile(const NearestHit* nearest, const ExactBox* boxes, TileHits& out) {
   for (int k = 0; k < kLanes; ++k) {
-    const unsigned geometry = packet.hit.geomID[k];
-    out.surface[k] = geometry == RTC_INVALID_GEOMETRY_ID
-                         ? -1
-                         : body_of_box[first_box_of_geometry[geometry] +
-                                       static_cast<int>(packet.hit.primID[k] / kBoxTriangles)];
+    const NearestHit& n = nearest[k];
+    const bool hit = n.box >= 0;
+    out.distance[k] = hit ? static_cast<float>(n.distance) : sensors::HitImage::kMissDistance;
+    out.normal_x[k] = static_cast<float>(n.normal.x());
+    out.normal_y[k] = static_cast<float>(n.normal.y());
+    out.normal_z[k] = static_cast<float>(n.normal.z());
+    out.surface[k] = hit ? boxes[n.box].body_id : -1;
   }
 }
 
@@ -136,19 +185,29 @@ void storeTile(const TileHits& tile_hits, int width, const TileBounds& tile,
 }
 }  // namespace
 
+namespace {
+
+ExactBox exactBox(const Eigen::Isometry3d& pose, const Eigen::Vector3d& half_extents, int body) {
+  return {pose.linear(), pose.translation(), half_extents, body};
+}
+
+Eigen::Vector3d grown(const Eigen::Vector3d& half_extents) {
+  return half_extents + Eigen::Vector3d::Constant(kCandidateGrowthM);
+}
+
+}  // namespace
+
 struct EmbreeRayCaster::Impl {
   const World& world;
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
-  // The body of every box of every mesh: a hit on primitive p of geometry g belongs to
-  // body_of_box[first_box_of_geometry[g] + p / kBoxTriangles].
-  std::vector<int> body_of_box;
+  // Every box of every mesh: a hit on primitive p of geometry g is on box
+  // boxes[first_box_of_geometry[g] + p / kBoxTriangles].
+  std::vector<ExactBox> boxes;
   std::vector<int> first_box_of_geometry;
   struct MovingBox {
-    int body_id;
-    unsigned geom_id;
+    int box;
     RTCGeometry geometry;
-    Eigen::Vector3d half_extents;
     Eigen::Isometry3d pose;
   };
   std::vector<MovingBox> moving;
@@ -157,10 +216,11 @@ struct EmbreeRayCaster::Impl {
   std::vector<std::array<std::uint32_t, 3>> box_triangles;
 
   explicit Impl(const World& w) : world(w) {
-    device = rtcNewDevice("threads=1");
+    const std::string config = "threads=1,isa=" + sensors::kernelPaths().embree_isa;
+    device = rtcNewDevice(config.c_str());
     if (device == nullptr) throw std::runtime_error("Embree: cannot create a device");
     scene = rtcNewScene(device);
-    rtcSetSceneFlags(scene, RTC_SCENE_FLAG_DYNAMIC);
+    rtcSetSceneFlags(scene, RTC_SCENE_FLAG_DYNAMIC | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
     rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_MEDIUM);
 
     std::vector<Eigen::Vector3f> vertices;
@@ -169,8 +229,8 @@ struct EmbreeRayCaster::Impl {
     for (std::size_t id = 0; id < solids.size(); ++id) {
       const Solid& s = solids[id];
       if (s.mass_kg > 0.0) continue;
-      appendBoxMesh(solidPose(s), s.half_extents_m, vertices, triangles);
-      body_of_box.push_back(static_cast<int>(id));
+      appendBoxMesh(solidPose(s), grown(s.half_extents_m), vertices, triangles);
+      boxes.push_back(exactBox(solidPose(s), s.half_extents_m, static_cast<int>(id)));
     }
     const unsigned static_id = attachMesh(vertices, triangles, RTC_BUILD_QUALITY_HIGH);
     first_box_of_geometry.resize(static_id + 1, 0);
@@ -181,13 +241,12 @@ struct EmbreeRayCaster::Impl {
       vertices.clear();
       triangles.clear();
       const Eigen::Isometry3d pose = world.bodyPose(static_cast<int>(id));
-      appendBoxMesh(pose, s.half_extents_m, vertices, triangles);
+      appendBoxMesh(pose, grown(s.half_extents_m), vertices, triangles);
       const unsigned geom_id = attachMesh(vertices, triangles, RTC_BUILD_QUALITY_LOW);
       if (first_box_of_geometry.size() <= geom_id) first_box_of_geometry.resize(geom_id + 1, 0);
-      first_box_of_geometry[geom_id] = static_cast<int>(body_of_box.size());
-      body_of_box.push_back(static_cast<int>(id));
-      moving.push_back(
-          {static_cast<int>(id), geom_id, rtcGetGeometry(scene, geom_id), s.half_extents_m, pose});
+      first_box_of_geometry[geom_id] = static_cast<int>(boxes.size());
+      moving.push_back({static_cast<int>(boxes.size()), rtcGetGeometry(scene, geom_id), pose});
+      boxes.push_back(exactBox(pose, s.half_extents_m, static_cast<int>(id)));
     }
     rtcCommitScene(scene);
   }
@@ -195,6 +254,17 @@ struct EmbreeRayCaster::Impl {
   ~Impl() {
     if (scene != nullptr) rtcReleaseScene(scene);
     if (device != nullptr) rtcReleaseDevice(device);
+  }
+
+  // A context for one call, whose filter decides every candidate exactly.
+  CastContext context(RTCFilterFunctionN filter, NearestHit* nearest) const {
+    CastContext c;
+    rtcInitIntersectContext(&c.embree);
+    c.embree.filter = filter;
+    c.boxes = boxes.data();
+    c.first_box_of_geometry = first_box_of_geometry.data();
+    c.nearest = nearest;
+    return c;
   }
 
   unsigned attachMesh(const std::vector<Eigen::Vector3f>& vertices,
@@ -233,12 +303,14 @@ void EmbreeRayCaster::sync() {
   auto& vertices = impl_->box_vertices;
   auto& triangles = impl_->box_triangles;
   for (auto& box : impl_->moving) {
-    const Eigen::Isometry3d pose = impl_->world.bodyPose(box.body_id);
+    ExactBox& exact = impl_->boxes[static_cast<std::size_t>(box.box)];
+    const Eigen::Isometry3d pose = impl_->world.bodyPose(exact.body_id);
     if (pose.matrix() == box.pose.matrix()) continue;
     box.pose = pose;
+    exact = exactBox(pose, exact.half_extents, exact.body_id);
     vertices.clear();
     triangles.clear();
-    appendBoxMesh(pose, box.half_extents, vertices, triangles);
+    appendBoxMesh(pose, grown(exact.half_extents), vertices, triangles);
     auto* v =
         static_cast<float*>(rtcGetGeometryBufferData(box.geometry, RTC_BUFFER_TYPE_VERTEX, 0));
     for (std::size_t i = 0; i < vertices.size(); ++i) {
@@ -257,9 +329,9 @@ void EmbreeRayCaster::castRows(const Eigen::Vector3f& origin,
                                const sensors::RayDirections& directions, int width,
                                sensors::HitImage& hits) {
   const int rows = width > 0 ? static_cast<int>(directions.size() / width) : 0;
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  NearestHit nearest[kStreamTiles * kLanes];
+  CastContext context = impl_->context(keepNearestExactHit, nearest);
+  context.embree.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   // The tiles go to Embree as a coherent stream of packets, a chunk of a tile row per call: its
   // stream traversal takes a VGA frame's rays in ~10 % less time than one rtcIntersect16 call per
   // tile.
@@ -272,10 +344,11 @@ void EmbreeRayCaster::castRows(const Eigen::Vector3f& origin,
       packet.ray.org_z[k] = origin.z();
       packet.ray.time[k] = 0.0f;
       packet.ray.mask[k] = 0xFFFFFFFFu;
-      packet.ray.id[k] = static_cast<unsigned>(k);
       packet.ray.flags[k] = 0;
     }
-    std::memset(&packet.hit, 0, sizeof(packet.hit));  // lanes that miss keep defined normals
+  }
+  for (int t = 0; t < kStreamTiles; ++t) {
+    for (int k = 0; k < kLanes; ++k) packets[t].ray.id[k] = static_cast<unsigned>(t * kLanes + k);
   }
   TileHits tile;
   const int tiles_per_row = (width + kTile - 1) / kTile;
@@ -287,11 +360,11 @@ void EmbreeRayCaster::castRows(const Eigen::Vector3f& origin,
         return TileBounds{u0, v0, std::min(kTile, width - u0), std::min(kTile, rows - v0)};
       };
       for (int t = 0; t < count; ++t) loadTile(directions, width, bounds(t), packets[t]);
-      rtcIntersectNM(impl_->scene, &context, reinterpret_cast<RTCRayHitN*>(packets), kLanes,
+      std::fill_n(nearest, count * kLanes, NearestHit{});
+      rtcIntersectNM(impl_->scene, &context.embree, reinterpret_cast<RTCRayHitN*>(packets), kLanes,
                      static_cast<unsigned>(count), sizeof(RTCRayHit16));
       for (int t = 0; t < count; ++t) {
-        readOutPacket(packets[t], impl_->first_box_of_geometry.data(), impl_->body_of_box.data(),
-                      tile);
+        readOutTile(nearest + t * kLanes, impl_->boxes.data(), tile);
         storeTile(tile, width, bounds(t), hits);
       }
     }
@@ -301,8 +374,7 @@ void EmbreeRayCaster::castRows(const Eigen::Vector3f& origin,
 void EmbreeRayCaster::occluded(const std::vector<sensors::Segment>& segments,
                                std::vector<std::uint8_t>& blocked) {
   blocked.resize(segments.size());
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
+  CastContext context = impl_->context(blockOnExactCrossing, nullptr);
   alignas(64) RTCRay16 packet;
   alignas(64) int valid[16];
   for (std::size_t base = 0; base < segments.size(); base += 16) {
@@ -325,7 +397,7 @@ void EmbreeRayCaster::occluded(const std::vector<sensors::Segment>& segments,
       packet.id[k] = static_cast<unsigned>(k);
       packet.flags[k] = 0;
     }
-    rtcOccluded16(valid, impl_->scene, &context, &packet);
+    rtcOccluded16(valid, impl_->scene, &context.embree, &packet);
     for (int k = 0; k < 16 && base + static_cast<std::size_t>(k) < segments.size(); ++k) {
       // Embree marks an occluded ray by setting tfar to -inf.
       blocked[base + static_cast<std::size_t>(k)] = packet.tfar[k] < 0.0f ? 1 : 0;
