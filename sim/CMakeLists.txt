@@ -25,6 +25,7 @@ target_include_directories(corridor_spec PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(corridor_spec PUBLIC corridor_nav corridor_sensors PRIVATE yaml-cpp corridor_warnings)
 
 add_library(corridor_sim
+  build_identity.cpp
   bullet_ray_caster.cpp
   corridor_solids.cpp
   depth_pcd.cpp
@@ -50,6 +51,16 @@ target_link_libraries(corridor_sim
   PUBLIC corridor_spec corridor_nav corridor_sensors Eigen3::Eigen
   PRIVATE ${BULLET_LIBRARIES} embree PNG::PNG ${CORRIDOR_PCL_io_LIBRARY} ${CORRIDOR_PCL_common_LIBRARY}
           nlohmann_json::nlohmann_json corridor_warnings)
+# The commit the binary is built from, looked up at every build (cheap) rather than at configure
+# time, which would go stale with the next commit.
+add_custom_target(corridor_build_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/sim/build_commit.h
+          -P ${PROJECT_SOURCE_DIR}/cmake/WriteBuildCommit.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/sim/build_commit.h
+  COMMENT "Looking up the commit")
+add_dependencies(corridor_sim corridor_build_commit)
+target_include_directories(corridor_sim PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # Snapshots build on the simulator, never the other way round.
 add_subdirectory(render)
 # The normals of a packet's hits are computed for all its lanes at once: -O3 in every build type,
