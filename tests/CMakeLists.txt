@@ -66,6 +66,7 @@ corridor_test(render_tests
 corridor_test(tools_tests
   SOURCES
     tools/bad_input_catalogue_test.cpp
+    tools/output_folder_cli_test.cpp
     tools/snapshot_cli_test.cpp
     tools/study_progress_test.cpp
     tools/study_resume_test.cpp

@@ -30,7 +30,7 @@ int runCapture(const CaptureOptions& options, std::ostream& out, std::ostream& e
     errors << e.what() << '\n';
     return 2;
   }
-  if (!makeOutputFolder(options.out_dir, errors)) return 2;
+  if (!makeResultFolder(options.out_dir, options.overwrite, errors)) return 2;
 
   sim::World world(world_spec);
   std::unique_ptr<sensors::RayCaster> caster;

@@ -19,6 +19,7 @@ struct CaptureOptions {
   bool faults = true;
   std::uint64_t seed = 1;
   std::string out_dir;
+  bool overwrite = false;  ///< replace the results already in out_dir (else refused)
 };
 
 /// Captures the frame and writes depth.png (16-bit mm), preview.png (false colour), cloud.pcd and

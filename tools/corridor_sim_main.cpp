@@ -40,12 +40,21 @@ const CLI::Validator kSeed(
 
 constexpr int kBadInput = 2;
 
+// One help text for every subcommand's --overwrite, so that all say the same rule.
+constexpr char kOverwriteHelp[] =
+    "replace the results in --out: the files any subcommand writes there (trials.jsonl, "
+    "report.md, top_*.png, trial.json, nav.json, ...), which are removed first; without it a "
+    "folder holding any is refused (exit 2). Other files are kept";
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"corridor-sim: a closed-loop simulator of Kinect corridor navigation"};
   // With no subcommand, the default job: the paper's Table 1 study into results/.
   app.require_subcommand(0, 1);
+  bool default_overwrite = false;
+  app.add_flag("--overwrite", default_overwrite,
+               "with no subcommand: replace the results already in results/");
 
   std::vector<std::string> validate_files;
   auto* validate = app.add_subcommand(
@@ -113,6 +122,7 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(kSeed);
   capture->add_option("--out", capture_options.out_dir, "output folder")->required();
+  capture->add_flag("--overwrite", capture_options.overwrite, kOverwriteHelp);
 
   corridor::tools::RunOptions run_options;
   std::uint64_t run_seed = 0;
@@ -127,6 +137,7 @@ int main(int argc, char** argv) {
       run->add_option("--seed", run_seed, "trial seed (default: the scenario's)")->check(kSeed);
   run->add_option("--out", run_options.out_dir,
                   "write trial.json, trajectory.csv, top.png (and chase.png if it failed) here");
+  run->add_flag("--overwrite", run_options.overwrite, kOverwriteHelp);
   run->add_flag("--json", run_options.json, "print the trial's trials.jsonl object");
 
   corridor::tools::StudyOptions study_options;
@@ -140,10 +151,12 @@ int main(int argc, char** argv) {
   study->add_option("--trials", study_options.trials, "trials per condition (default: the study's)")
       ->check(CLI::Range(1, 1000000));
   auto* study_out = study->add_option("--out", study_options.out_dir, "output folder");
+  auto* study_overwrite = study->add_flag("--overwrite", study_options.overwrite, kOverwriteHelp);
   study
       ->add_option("--resume", study_options.resume_dir,
                    "finish a stopped study in its output folder (runs only the missing trials)")
       ->excludes(study_out)
+      ->excludes(study_overwrite)
       ->excludes("study")
       ->excludes("--trials")
       ->excludes("--shard");
@@ -174,12 +187,16 @@ int main(int argc, char** argv) {
   frames->add_option("--at", frames_options.at_s, "simulated time, s: the last frame by then")
       ->required();
   frames->add_option("--out", frames_options.out_dir, "output folder")->required();
+  frames->add_flag("--overwrite", frames_options.overwrite, kOverwriteHelp);
 
   std::vector<std::string> merge_dirs;
   std::string merge_out;
   auto* merge = app.add_subcommand("merge", "Join the output folders of a study's shards into one");
   merge->add_option("dirs", merge_dirs, "shard output folders")->required();
-  merge->add_option("--out", merge_out, "output folder")->required();
+  bool merge_overwrite = false;
+  merge->add_option("--out", merge_out, "output folder (may be one of the shard folders)")
+      ->required();
+  merge->add_flag("--overwrite", merge_overwrite, kOverwriteHelp);
 
   try {
     app.parse(argc, argv);
@@ -192,10 +209,16 @@ int main(int argc, char** argv) {
     return kBadInput;
   }
 
+  // The top-level flag is the default job's; a subcommand has its own.
+  if (default_overwrite && !app.get_subcommands().empty()) {
+    std::cerr << "corridor-sim: --overwrite: give it after the subcommand\n";
+    return kBadInput;
+  }
   if (app.get_subcommands().empty()) {
     corridor::tools::StudyOptions defaults;
     defaults.study_file = "scenarios/table1.yaml";
     defaults.out_dir = "results";
+    defaults.overwrite = default_overwrite;
     defaults.progress_on_terminal = isatty(STDERR_FILENO) != 0;
     return corridor::tools::runStudyCommand(defaults, std::cout, std::cerr);
   }
@@ -222,7 +245,8 @@ int main(int argc, char** argv) {
     return corridor::tools::runStudyCommand(study_options, std::cout, std::cerr);
   }
   if (merge->parsed())
-    return corridor::tools::runMergeCommand(merge_dirs, merge_out, std::cout, std::cerr);
+    return corridor::tools::runMergeCommand(merge_dirs, merge_out, merge_overwrite, std::cout,
+                                            std::cerr);
   if (capture->parsed()) {
     capture_options.yaw_rad = capture_yaw_deg * std::numbers::pi / 180.0;
     capture_options.faults = !no_faults;

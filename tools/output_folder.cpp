@@ -1,8 +1,47 @@
 #include "tools/output_folder.h"
 
+#include <algorithm>
 #include <filesystem>
+#include <set>
+#include <string_view>
+#include <vector>
 
 namespace corridor::tools {
+
+namespace {
+
+// Every name a subcommand writes into its --out folder; a study's top views are top_*.png.
+const std::set<std::string> kResultNames = {"trials.jsonl",   "trials.journal.jsonl",
+                                            "summary.csv",    "report.md",
+                                            "study.json",     "timing.json",
+                                            "sweep.png",      "trial.json",
+                                            "trajectory.csv", "top.png",
+                                            "chase.png",      "depth.png",
+                                            "preview.png",    "cloud.pcd",
+                                            "stats.txt",      "panel.png",
+                                            "nav.json"};
+
+bool isResultName(std::string name) {
+  // writeFileAtomically's NAME.partial, left behind by a crash, is that result cut short.
+  constexpr std::string_view kPartial = ".partial";
+  if (name.ends_with(kPartial)) name.resize(name.size() - kPartial.size());
+  const bool top_view = name.starts_with("top_") && name.ends_with(".png");
+  return top_view || kResultNames.count(name) != 0;
+}
+
+// The result files in `dir`, sorted; none when it does not exist.
+std::vector<std::string> resultFilesIn(const std::filesystem::path& dir) {
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (!entry.is_directory(ec) && isResultName(name)) files.push_back(name);
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+}  // namespace
 
 bool makeOutputFolder(const std::string& dir, std::ostream& errors) {
   std::error_code ec;
@@ -12,6 +51,31 @@ bool makeOutputFolder(const std::string& dir, std::ostream& errors) {
     return false;
   }
   return true;
+}
+
+bool makeResultFolder(const std::string& dir, bool overwrite, std::ostream& errors) {
+  const std::vector<std::string> files = resultFilesIn(dir);
+  if (!files.empty() && !overwrite) {
+    // One line however many top views a study drew: the first few names, then a count.
+    constexpr std::size_t kNamed = 6;
+    std::string names;
+    for (std::size_t i = 0; i < std::min(files.size(), kNamed); ++i)
+      names += (i == 0 ? "" : ", ") + files[i];
+    if (files.size() > kNamed) names += " and " + std::to_string(files.size() - kNamed) + " more";
+    errors << "corridor-sim: --out: '" << dir << "' already holds results (" << names
+           << "); pass --overwrite to replace them\n";
+    return false;
+  }
+  for (const auto& name : files) {
+    std::error_code ec;
+    std::filesystem::remove(std::filesystem::path(dir) / name, ec);
+    if (ec) {
+      errors << "corridor-sim: --out: cannot remove '" << dir << "/" << name
+             << "' to overwrite it: " << ec.message() << '\n';
+      return false;
+    }
+  }
+  return makeOutputFolder(dir, errors);
 }
 
 }  // namespace corridor::tools

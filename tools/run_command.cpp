@@ -73,7 +73,8 @@ int runTrialCommand(const RunOptions& options, std::ostream& out, std::ostream& 
     errors << e.what() << '\n';
     return 2;
   }
-  if (!options.out_dir.empty() && !makeOutputFolder(options.out_dir, errors)) return 2;
+  if (!options.out_dir.empty() && !makeResultFolder(options.out_dir, options.overwrite, errors))
+    return 2;
   sim::Trial trial(scenario, options.seed.value_or(scenario.seed), condition, index);
   const sim::TrialRecord& r = trial.run();
   if (options.json) {

@@ -13,6 +13,7 @@ struct RunOptions {
   std::string condition;      ///< for a study file: the condition to replay
   std::optional<std::uint64_t> seed;  ///< default: the scenario's seed
   std::string out_dir;                ///< empty: print only
+  bool overwrite = false;             ///< replace the results already in out_dir (else refused)
   bool json = false;  ///< print the trial's trials.jsonl object instead of the text summary
 };
 

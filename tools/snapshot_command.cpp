@@ -111,7 +111,7 @@ int runFramesCommand(const FramesOptions& options, std::ostream& out, std::ostre
   if (!checkTime("frames", options.at_s, errors)) return 2;
   sim::ScenarioSpec scenario;
   if (!loadScenario("frames", options.scenario_file, scenario, errors)) return 2;
-  if (!makeOutputFolder(options.out_dir, errors)) return 2;
+  if (!makeResultFolder(options.out_dir, options.overwrite, errors)) return 2;
 
   sim::Trial trial(scenario, options.seed.value_or(scenario.seed));
   trial.runUntil(options.at_s);

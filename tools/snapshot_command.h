@@ -27,6 +27,7 @@ struct FramesOptions {
   std::optional<std::uint64_t> seed;  ///< default: the scenario's
   double at_s = 0.0;                  ///< the last frame at or before this time
   std::string out_dir;
+  bool overwrite = false;  ///< replace the results already in out_dir (else refused)
 };
 
 /// Runs the trial to --at and writes, for the last frame the navigator processed by then:

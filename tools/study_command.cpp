@@ -261,7 +261,7 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
       errors << "corridor-sim: --resume: " << e.what() << '\n';
       return 2;
     }
-  } else if (!makeOutputFolder(asked.out_dir, errors)) {
+  } else if (!makeResultFolder(asked.out_dir, options.overwrite, errors)) {
     return 2;
   }
   const int threads = options.threads > 0
@@ -366,7 +366,7 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
 }
 
 int runMergeCommand(const std::vector<std::string>& shard_dirs, const std::string& out_dir,
-                    std::ostream& out, std::ostream& errors) {
+                    bool overwrite, std::ostream& out, std::ostream& errors) {
   try {
     StudyMeta meta;
     std::vector<std::vector<sim::TrialRecord>> shards;
@@ -384,7 +384,7 @@ int runMergeCommand(const std::vector<std::string>& shard_dirs, const std::strin
       shards.push_back(sim::readTrialsJsonl((dir / "trials.jsonl").string()));
     }
     const auto merged = sim::mergeTrials(shards, meta.conditions);
-    if (!makeOutputFolder(out_dir, errors)) return 2;
+    if (!makeResultFolder(out_dir, overwrite, errors)) return 2;
     // The shards' top views each hold their own trials: draw them again over all of them, when
     // the study file is still where it was run from.
     std::vector<std::string> report_extra;

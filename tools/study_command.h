@@ -13,6 +13,7 @@ struct StudyOptions {
   std::string shard = "0/1";  ///< K/N: run the trials whose index % N == K
   int trials = 0;             ///< 0: as the study says; otherwise this many per condition
   std::string out_dir;
+  bool overwrite = false;  ///< replace the results already in out_dir (else refused)
   /// A stopped study's output folder: run only its missing trials (study, trials and shard come
   /// from its study.json; study_file, out_dir, trials and shard are then ignored).
   std::string resume_dir;
@@ -31,8 +32,10 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
 
 /// `corridor-sim merge DIR... --out DIR`: joins shard folders into one, as if run unsharded,
 /// drawing the top views again over all trials when the study file recorded in study.json can
-/// still be read (otherwise one line says so and the report has no pictures).
+/// still be read (otherwise one line says so and the report has no pictures). An out_dir that
+/// already holds results is refused unless `overwrite` (the shards are read before it is
+/// cleared, so it may be one of them).
 int runMergeCommand(const std::vector<std::string>& shard_dirs, const std::string& out_dir,
-                    std::ostream& out, std::ostream& errors);
+                    bool overwrite, std::ostream& out, std::ostream& errors);
 
 }  // namespace corridor::tools
