@@ -6,7 +6,8 @@
 #  2. a failing shard leaves the merge job CANCELLED (not pending, not completed), and
 #     tools/slurm/wait.sh reports that with a non-zero exit.
 # Installs the Slurm packages when missing (tools/deps.sh: services never started, nothing
-# removed); exits 77, which CTest reports as skipped, when they cannot be had.
+# removed); exits 77, which CTest reports as skipped, when they cannot be had, or when slurmd
+# cannot start for a reason of the machine (no cgroup file system, as in some containers).
 #   tests/tools/slurm_study_test.sh CORRIDOR_SIM SOURCE_DIR
 set -euo pipefail
 
@@ -149,9 +150,32 @@ CONF
 slurmctld -D -c -f "$SLURM_CONF" >>"$tmp/log/slurmctld.stdout" 2>&1 &
 pids+=($!)
 slurmd -D -N localhost -f "$SLURM_CONF" >>"$tmp/log/slurmd.stdout" 2>&1 &
-pids+=($!)
+slurmd_pid=$!
+pids+=("$slurmd_pid")
 node_idle() { [ "$(sinfo -h -n localhost -o %T 2>/dev/null)" = idle ]; }
-wait_for 150 "the node to register as idle" node_idle
+# Even with proctrack/linuxproc and task/none, slurmd sets up cgroups (and may mount them, or ask
+# systemd over D-Bus) before it registers; some containers allow none of that. Its first error
+# of that kind, if any: the reason this machine cannot run slurmd.
+slurmd_machine_problem() {
+  local causes='cgroup|mount|dbus|read-only file system|permission denied|operation not permitted'
+  cat "$tmp/log/slurmd.log" "$tmp/log/slurmd.stdout" 2>/dev/null |
+    grep -Ei "(error|fatal).*($causes)" | head -n 1 || true
+}
+# Like wait_for, but slurmd that dies, or never registers, for a reason of the machine skips the
+# test rather than failing it; for any other reason (this script's slurm.conf, say) it fails.
+for ((try = 0; ; ++try)); do
+  node_idle && break
+  if ! kill -0 "$slurmd_pid" 2>/dev/null || [ "$try" -ge 150 ]; then
+    problem=$(slurmd_machine_problem)
+    [ -z "$problem" ] || skip "slurmd cannot start on this machine: $problem"
+    kill -0 "$slurmd_pid" 2>/dev/null || fail "slurmd exited before its node registered"
+    fail "timed out waiting for the node to register as idle"
+  fi
+  for pid in "${pids[@]}"; do
+    kill -0 "$pid" 2>/dev/null || fail "a daemon (pid $pid) exited while waiting for the node"
+  done
+  sleep 0.2
+done
 echo "[${SECONDS} s] slurm up: $(sinfo -h -o '%P %D %T %C')"
 
 # 1. Sharded on Slurm equals unsharded, byte for byte.
