@@ -65,6 +65,7 @@ corridor_test(render_tests
   LIBS corridor_render PNG::PNG nlohmann_json::nlohmann_json)
 corridor_test(tools_tests
   SOURCES
+    tools/arithmetic_class_test.cpp
     tools/bad_input_catalogue_test.cpp
     tools/output_folder_cli_test.cpp
     tools/snapshot_cli_test.cpp
@@ -75,13 +76,28 @@ corridor_test(tools_tests
   LIBS corridor_render nlohmann_json::nlohmann_json)
 add_dependencies(tools_tests corridor-sim)
 
+# The golden study: one committed answer (tests/golden) that every kernel path must give. The
+# default paths in every build; the others, which take as long again, in the non-sanitizer build.
+set(CORRIDOR_GOLDEN ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden_study_test.sh)
+add_test(NAME GoldenStudy COMMAND bash ${CORRIDOR_GOLDEN} $<TARGET_FILE:corridor-sim> ${PROJECT_SOURCE_DIR})
+set(CORRIDOR_GOLDEN_TESTS GoldenStudy)
+if(NOT CORRIDOR_SANITIZE)
+  add_test(NAME GoldenStudyAvx512Paths
+           COMMAND bash ${CORRIDOR_GOLDEN} $<TARGET_FILE:corridor-sim> ${PROJECT_SOURCE_DIR} avx512 avx512)
+  add_test(NAME GoldenStudyBaselinePaths
+           COMMAND bash ${CORRIDOR_GOLDEN} $<TARGET_FILE:corridor-sim> ${PROJECT_SOURCE_DIR} baseline sse2)
+  list(APPEND CORRIDOR_GOLDEN_TESTS GoldenStudyAvx512Paths GoldenStudyBaselinePaths)
+endif()
+set_tests_properties(${CORRIDOR_GOLDEN_TESTS} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+
 add_test(NAME DependencyRule
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/dependency_rule_test.sh ${PROJECT_SOURCE_DIR})
 
 # A real single-node Slurm (Debian's packages, private munge socket and slurm.conf) running a
 # sharded study and its merge. Registered only in the non-sanitizer build: CI runs both builds,
 # and one Slurm run is enough (the shards exercise the same code the study tests already cover
-# under the sanitizers). Exit 77 = skipped: the Slurm packages could not be installed.
+# under the sanitizers). Exit 77 = skipped: the Slurm packages could not be installed, or slurmd
+# cannot start on this machine (no cgroup file system, as in some containers).
 if(NOT CORRIDOR_SANITIZE)
   add_test(NAME SlurmStudy
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/slurm_study_test.sh

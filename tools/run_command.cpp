@@ -12,6 +12,7 @@
 #include "sim/study.h"
 #include "sim/trial.h"
 #include "sim/trial_record_json.h"
+#include "tools/build_identity_json.h"
 #include "tools/output_folder.h"
 
 namespace corridor::tools {
@@ -84,7 +85,10 @@ int runTrialCommand(const RunOptions& options, std::ostream& out, std::ostream& 
   }
   if (!options.out_dir.empty()) {
     const std::filesystem::path dir(options.out_dir);
-    sim::writeFileAtomically((dir / "trial.json").string(), sim::toJsonLine(r) + "\n");
+    // The trial's own facts, as trials.jsonl has them, and what computed them.
+    auto trial_json = nlohmann::ordered_json::parse(sim::toJsonLine(r));
+    trial_json["build"] = buildIdentityJson();
+    sim::writeFileAtomically((dir / "trial.json").string(), trial_json.dump() + "\n");
     std::ostringstream csv;
     csv << std::setprecision(9) << "t_s,x_m,y_m,yaw_rad\n";
     for (const auto& s : r.trajectory) {

@@ -24,6 +24,7 @@
 #include "sim/study_merge.h"
 #include "sim/study_report.h"
 #include "sim/trial_record_json.h"
+#include "tools/build_identity_json.h"
 #include "tools/output_folder.h"
 #include "tools/study_progress.h"
 
@@ -47,6 +48,8 @@ struct StudyMeta {
   std::string study_file;
   int trials = 0;             // per condition
   std::string shard = "0/1";  // "merged" for a folder merge wrote, which cannot be resumed
+  // What computed the trials: a study's shards and resumed runs must share its arithmetic class.
+  nlohmann::ordered_json build;
 };
 
 std::string metaJson(const StudyMeta& meta) {
@@ -66,6 +69,7 @@ std::string metaJson(const StudyMeta& meta) {
   j["study_file"] = meta.study_file;
   j["trials"] = meta.trials;
   j["shard"] = meta.shard;
+  if (!meta.build.is_null()) j["build"] = meta.build;
   return j.dump(2) + "\n";
 }
 
@@ -89,6 +93,7 @@ StudyMeta readMeta(const std::string& path) {
   meta.study_file = j.value("study_file", "");
   meta.trials = j.value("trials", 0);
   meta.shard = j.value("shard", "0/1");
+  if (j.contains("build")) meta.build = j.at("build");
   return meta;
 }
 
@@ -225,6 +230,14 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
                << ": this folder was merged from shards; resume each shard's folder instead\n";
         return 2;
       }
+      const std::string here = arithmeticClassOf(buildIdentityJson());
+      if (arithmeticClassOf(before.build) != here) {
+        errors << "corridor-sim: --resume " << options.resume_dir
+               << ": its trials were computed in "
+               << "the arithmetic class " << arithmeticClassOf(before.build)
+               << ", this machine's is " << here << "; the rest would not be the same study\n";
+        return 2;
+      }
       asked.study_file = before.study_file;
       asked.trials = before.trials;
       asked.shard = before.shard;
@@ -279,6 +292,7 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
   meta.study_file = std::filesystem::absolute(asked.study_file).lexically_normal().string();
   meta.trials = study.trials;
   meta.shard = std::to_string(shard) + "/" + std::to_string(shards);
+  meta.build = buildIdentityJson();
   std::set<std::pair<std::string, int>> done;
   for (const auto& r : previous) done.insert({r.condition, r.trial});
 
@@ -291,6 +305,7 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
         << " to run\n";
 
   nlohmann::ordered_json timing;
+  timing["build"] = buildIdentityJson();
   timing["threads"] = threads;
   timing["resumed"] = resuming;
   nlohmann::ordered_json per_trial = nlohmann::ordered_json::array();
@@ -379,6 +394,11 @@ int runMergeCommand(const std::vector<std::string>& shard_dirs, const std::strin
       } else if (m.name != meta.name || m.conditions != meta.conditions ||
                  m.sweep_axis != meta.sweep_axis || m.sweep_values != meta.sweep_values) {
         errors << shard_dirs[i] << ": comes from another study than " << shard_dirs[0] << '\n';
+        return 2;
+      } else if (arithmeticClassOf(m.build) != arithmeticClassOf(meta.build)) {
+        errors << "corridor-sim: merge: " << shard_dirs[i] << ": computed in the arithmetic class "
+               << arithmeticClassOf(m.build) << ", " << shard_dirs[0] << " in "
+               << arithmeticClassOf(meta.build) << "; their trials are not of one study\n";
         return 2;
       }
       shards.push_back(sim::readTrialsJsonl((dir / "trials.jsonl").string()));

@@ -1,6 +1,8 @@
 // Runs the real corridor-sim binary, as a user would, and checks exit codes and messages.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -175,8 +177,14 @@ TEST_F(ValidateCli, StudyShardsMergeIntoTheUnshardedBytes) {
   const Result replay = run("run " + study + " --condition night --seed " + seed + " --json");
   EXPECT_EQ(replay.output, first);
   EXPECT_EQ(run("run " + study + " --seed " + seed).status, 2);  // no --condition
+  // trial.json is the trial's trials.jsonl object plus what computed it.
   const Result json = run("run " + scenario + " --seed 5 --json");
-  EXPECT_EQ(json.output, readAll(dir_ / "one" / "trial.json"));
+  auto trial_json = nlohmann::ordered_json::parse(readAll(dir_ / "one" / "trial.json"));
+  ASSERT_TRUE(trial_json.contains("build"));
+  EXPECT_FALSE(trial_json["build"].value("arithmetic_class", "").empty());
+  EXPECT_FALSE(trial_json["build"].value("commit", "").empty());
+  trial_json.erase("build");
+  EXPECT_EQ(json.output, trial_json.dump() + "\n");
 }
 
 TEST_F(ValidateCli, SweepStudyDrawsItsPlotAndMergeRedrawsIt) {
