@@ -39,6 +39,8 @@ corridor_test(sim_tests
     sim/corridor_solids_test.cpp
     sim/depth_export_test.cpp
     sim/drive_limiter_test.cpp
+    sim/embree_ray_caster_test.cpp
+    sim/exact_box_test.cpp
     sim/kinect_world_test.cpp
     sim/pioneer_test.cpp
     sim/proportion_statistics_test.cpp

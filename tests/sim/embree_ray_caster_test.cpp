@@ -1,0 +1,140 @@
+// The Embree caster's answers are the exact tests' answers: for every pixel, the nearest exact
+// hit over every box of the world, and for every segment, whether any box's surface crosses it,
+// bit for bit, whatever Embree's candidates were.
+#include "sim/embree_ray_caster.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "sim/exact_box.h"
+#include "sim/solid_mesh.h"
+#include "sim/world.h"
+
+namespace corridor::sim {
+namespace {
+
+const std::string kSource = CORRIDOR_SOURCE_DIR;
+
+// The world's boxes in the caster's order: static solids first, then the moving ones.
+std::vector<ExactBox> worldBoxes(const World& world) {
+  std::vector<ExactBox> boxes;
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::size_t id = 0; id < world.solids().size(); ++id) {
+      const Solid& s = world.solids()[id];
+      if ((s.mass_kg > 0.0) != (pass == 1)) continue;
+      const Eigen::Isometry3d pose =
+          pass == 0 ? solidPose(s) : world.bodyPose(static_cast<int>(id));
+      boxes.push_back({pose.linear(), pose.translation(), s.half_extents_m, static_cast<int>(id)});
+    }
+  }
+  return boxes;
+}
+
+// A VGA pinhole camera's unit rays, 0.39 m above the floor at (x, y), turned by `yaw` and pitched
+// 12 degrees down.
+sensors::RayDirections cameraRays(double yaw) {
+  const Eigen::Matrix3d turn = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                                Eigen::AngleAxisd(0.21, Eigen::Vector3d::UnitY()))
+                                   .toRotationMatrix();
+  sensors::RayDirections rays;
+  rays.resize(640 * 480);
+  for (int v = 0; v < 480; ++v) {
+    for (int u = 0; u < 640; ++u) {
+      // Robot frame: x forward, y left, z up.
+      const Eigen::Vector3d d =
+          turn * Eigen::Vector3d(1.0, -(u - 319.5) / 571.26, -(v - 239.5) / 571.26).normalized();
+      const auto i = static_cast<std::size_t>(v) * 640 + u;
+      rays.x[i] = static_cast<float>(d.x());
+      rays.y[i] = static_cast<float>(d.y());
+      rays.z[i] = static_cast<float>(d.z());
+    }
+  }
+  return rays;
+}
+
+bool sameBits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+TEST(EmbreeRayCaster, EveryPixelIsTheNearestExactHitOverAllBoxes) {
+  const World world(loadWorldSpec(kSource + "/worlds/paper_corridor.yaml"));
+  EmbreeRayCaster caster(world);
+  caster.sync();
+  const std::vector<ExactBox> boxes = worldBoxes(world);
+  const Eigen::Vector3f origin(3.5f, -0.6f, 0.39f);
+  int pixels = 0, hits = 0;
+  // Down the corridor, towards the windows and the far wall, and back at the entrance.
+  for (const double yaw : {0.0, 0.9, -1.4, 3.0}) {
+    const sensors::RayDirections rays = cameraRays(yaw);
+    sensors::HitImage image;
+    image.resize(rays.size());
+    caster.castRows(origin, rays, 640, image);
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      const Eigen::Vector3d d(rays.x[i], rays.y[i], rays.z[i]);
+      double best = std::numeric_limits<double>::infinity();
+      int best_box = -1;
+      ExactBoxHit best_hit;
+      for (std::size_t b = 0; b < boxes.size(); ++b) {
+        ExactBoxHit hit;
+        if (rayMeetsBox(boxes[b], origin.cast<double>(), d, hit) && hit.distance < best) {
+          best = hit.distance;
+          best_box = static_cast<int>(b);
+          best_hit = hit;
+        }
+      }
+      ++pixels;
+      if (best_box < 0) {
+        ASSERT_EQ(image.surface_id[i], -1) << "pixel " << i << " yaw " << yaw;
+        continue;
+      }
+      ++hits;
+      ASSERT_EQ(image.surface_id[i], boxes[static_cast<std::size_t>(best_box)].body_id)
+          << "pixel " << i << " yaw " << yaw;
+      ASSERT_TRUE(sameBits(image.distance_m[i], static_cast<float>(best))) << "pixel " << i;
+      ASSERT_TRUE(sameBits(image.normal_x[i], static_cast<float>(best_hit.normal.x())));
+      ASSERT_TRUE(sameBits(image.normal_y[i], static_cast<float>(best_hit.normal.y())));
+      ASSERT_TRUE(sameBits(image.normal_z[i], static_cast<float>(best_hit.normal.z())));
+    }
+  }
+  EXPECT_GT(hits, pixels / 2);  // the views see mostly walls and floor
+  EXPECT_LT(hits, pixels);      // and some sky through the windows or over the walls
+}
+
+TEST(EmbreeRayCaster, ASegmentIsBlockedExactlyWhenABoxSurfaceCrossesIt) {
+  const World world(loadWorldSpec(kSource + "/worlds/paper_corridor.yaml"));
+  EmbreeRayCaster caster(world);
+  caster.sync();
+  const std::vector<ExactBox> boxes = worldBoxes(world);
+  // Segments from points in the corridor to points beyond its left wall, where the windows are,
+  // many of them through a window's frame.
+  std::mt19937 random(5);
+  std::uniform_real_distribution<float> along(1.0f, 14.0f), height(0.05f, 2.6f),
+      across(-1.2f, 1.2f);
+  std::vector<sensors::Segment> segments;
+  for (int k = 0; k < 20000; ++k) {
+    segments.push_back({Eigen::Vector3f(along(random), across(random), height(random)),
+                        Eigen::Vector3f(along(random), 3.0f, height(random) + 1.0f)});
+  }
+  std::vector<std::uint8_t> blocked;
+  caster.occluded(segments, blocked);
+  int blocked_count = 0;
+  for (std::size_t k = 0; k < segments.size(); ++k) {
+    const Eigen::Vector3f d = segments[k].to - segments[k].from;
+    bool crosses = false;
+    for (const ExactBox& b : boxes) {
+      crosses = crosses || segmentCrossesBox(b, segments[k].from.cast<double>(), d.cast<double>(),
+                                             static_cast<double>(1.0f - 1e-4f));
+    }
+    ASSERT_EQ(blocked[k] != 0, crosses) << "segment " << k;
+    blocked_count += crosses ? 1 : 0;
+  }
+  EXPECT_GT(blocked_count, 1000);
+  EXPECT_LT(blocked_count, 19000);
+}
+
+}  // namespace
+}  // namespace corridor::sim
