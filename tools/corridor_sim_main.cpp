@@ -11,6 +11,7 @@
 #include <limits>
 #include <numbers>
 
+#include "sensors/kernel_paths.h"
 #include "tools/capture_command.h"
 #include "tools/drive_command.h"
 #include "tools/run_command.h"
@@ -205,6 +206,15 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
+    std::cerr << "corridor-sim: " << e.what() << '\n';
+    return kBadInput;
+  }
+
+  // The kernel paths are decided (and their environment variables checked) before any work, so
+  // that a bad CORRIDOR_VECTOR_ISA or CORRIDOR_EMBREE_ISA is one line, not a failed trial.
+  try {
+    corridor::sensors::kernelPaths();
+  } catch (const std::invalid_argument& e) {
     std::cerr << "corridor-sim: " << e.what() << '\n';
     return kBadInput;
   }

@@ -239,5 +239,19 @@ TEST_F(BadInputCatalogue, EveryBadFlagIsNamed) {
   EXPECT_FALSE(std::filesystem::exists(out)) << "a rejected command writes nothing";
 }
 
+TEST_F(BadInputCatalogue, EveryBadKernelPathVariableIsNamed) {
+  const std::string out = (dir_ / "out").string();
+  const std::string run = "run " + kSource + "/scenarios/paper_trial.yaml --out " + out;
+  expectOneLineError(runCli(run, "CORRIDOR_VECTOR_ISA=avx3"),
+                     "corridor-sim: CORRIDOR_VECTOR_ISA: expected avx512, avx2 or baseline, got "
+                     "'avx3'",
+                     "CORRIDOR_VECTOR_ISA=avx3");
+  expectOneLineError(runCli(run, "CORRIDOR_EMBREE_ISA=neon"),
+                     "corridor-sim: CORRIDOR_EMBREE_ISA: expected avx512, avx2, sse4.2 or sse2, "
+                     "got 'neon'",
+                     "CORRIDOR_EMBREE_ISA=neon");
+  EXPECT_FALSE(std::filesystem::exists(out)) << "a rejected command writes nothing";
+}
+
 }  // namespace
 }  // namespace corridor::testing

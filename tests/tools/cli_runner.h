@@ -23,10 +23,11 @@ struct CliResult {
   std::string output;  ///< stdout and stderr together
 };
 
-/// Runs `corridor-sim ARGUMENTS` through the shell and waits for it.
-inline CliResult runCli(const std::string& arguments) {
+/// Runs `corridor-sim ARGUMENTS` through the shell and waits for it; `environment` (such as
+/// "NAME=value") comes before the command.
+inline CliResult runCli(const std::string& arguments, const std::string& environment = "") {
   CliResult result;
-  const std::string command = kExe + " " + arguments + " 2>&1";
+  const std::string command = environment + " " + kExe + " " + arguments + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return result;
   std::array<char, 4096> buffer{};
