@@ -295,7 +295,7 @@ ScenarioSpec readScenario(const NodeRef& root) {
                    {"tipped_uprightness", &R::tipped_uprightness, {-1.0, 1.0}}});
   }
   if (auto seed = map.optional("seed"))
-    s.seed = static_cast<std::uint64_t>(seed->asInteger(0, 2147483647));
+    s.seed = seed->asSeed();
   if (auto randomise = map.optional("randomise")) readRandomisation(*randomise, s.randomise);
   map.rejectUnknownKeys();
   return s;

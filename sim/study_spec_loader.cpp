@@ -81,7 +81,7 @@ StudySpec readStudy(const NodeRef& root) {
   if (auto kinect = map.optional("kinect")) spec::readKinectOverrides(*kinect, base.kinect);
   s.trials = map.required("trials").asInteger(1, 1000000);
   if (auto seed = map.optional("seed"))
-    s.seed = static_cast<std::uint64_t>(seed->asInteger(0, 2147483647));
+    s.seed = seed->asSeed();
   if (auto worlds = map.optional("worlds")) {
     for (const NodeRef& w : worlds->elements())
       s.worlds.push_back(loadWorldSpec(spec::namedFile(w)));

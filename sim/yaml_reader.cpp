@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -155,6 +156,17 @@ int NodeRef::asInteger(int min, int max) const {
          std::to_string(value));
   }
   return static_cast<int>(value);
+}
+
+std::uint64_t NodeRef::asSeed() const {
+  if (!node_.IsScalar() || node_.Tag() == "!") fail("expected a seed, got " + describe(node_));
+  const std::string& text = node_.Scalar();
+  std::uint64_t value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size()) {
+    fail("must be a whole number from 0 to 2^64 - 1, got " + describe(node_));
+  }
+  return value;
 }
 
 std::string NodeRef::asString() const {

@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <limits>
 #include <memory>
@@ -52,6 +53,8 @@ class NodeRef {
 
   [[nodiscard]] double asNumber(Bounds bounds = kAnyFinite) const;
   [[nodiscard]] int asInteger(int min, int max) const;
+  /// A seed: a whole number from 0 to 2^64 - 1, the range `--seed` and a study's trial seeds take.
+  [[nodiscard]] std::uint64_t asSeed() const;
   [[nodiscard]] std::string asString() const;
   [[nodiscard]] bool asBool() const;
   /// A string that must be one of `choices`.

@@ -10,6 +10,7 @@ add_executable(corridor-sim
   snapshot_command.cpp
   study_command.cpp
   study_progress.cpp
+  trial_selection.cpp
   validate_command.cpp
 )
 find_package(nlohmann_json 3 REQUIRED)

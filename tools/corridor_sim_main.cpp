@@ -167,7 +167,12 @@ int main(int argc, char** argv) {
   double snapshot_at_s = 0.0;
   auto* snapshot = app.add_subcommand(
       "snapshot", "Run a trial to a moment and draw it: top view or chase view, as PNG");
-  snapshot->add_option("scenario", snapshot_options.scenario_file, "scenario YAML")->required();
+  snapshot
+      ->add_option("scenario", snapshot_options.scenario_file,
+                   "scenario YAML, or a study YAML to picture one of its trials")
+      ->required();
+  snapshot->add_option("--condition", snapshot_options.condition,
+                       "with a study file: that condition's trial whose seed is --seed");
   auto* snapshot_seed_option =
       snapshot->add_option("--seed", snapshot_seed, "trial seed (default: the scenario's)")
           ->check(kSeed);
@@ -181,7 +186,12 @@ int main(int argc, char** argv) {
   auto* frames = app.add_subcommand(
       "frames",
       "Run a trial to a moment; write that frame's depth.png, cloud.pcd, panel.png, nav.json");
-  frames->add_option("scenario", frames_options.scenario_file, "scenario YAML")->required();
+  frames
+      ->add_option("scenario", frames_options.scenario_file,
+                   "scenario YAML, or a study YAML to look into one of its trials")
+      ->required();
+  frames->add_option("--condition", frames_options.condition,
+                     "with a study file: that condition's trial whose seed is --seed");
   auto* frames_seed_option =
       frames->add_option("--seed", frames_seed, "trial seed (default: the scenario's)")
           ->check(kSeed);

@@ -7,13 +7,11 @@
 #include "sim/render/gl_canvas.h"
 #include "sim/render/trial_views.h"
 #include "sim/scenario_spec.h"
-#include "sim/spec_error.h"
-#include "sim/spec_file.h"
-#include "sim/study.h"
 #include "sim/trial.h"
 #include "sim/trial_record_json.h"
 #include "tools/build_identity_json.h"
 #include "tools/output_folder.h"
+#include "tools/trial_selection.h"
 
 namespace corridor::tools {
 
@@ -35,48 +33,13 @@ void printSummary(std::ostream& out, const sim::ScenarioSpec& scenario, const si
 }  // namespace
 
 int runTrialCommand(const RunOptions& options, std::ostream& out, std::ostream& errors) {
-  sim::ScenarioSpec scenario;
-  std::string condition;
-  int index = 0;
-  try {
-    if (sim::validateSpecFile(options.scenario_file) == sim::SpecKind::kStudy) {
-      // Replay one trial of a study: find the index whose derived seed is the one recorded.
-      const sim::StudySpec study = sim::loadStudySpec(options.scenario_file);
-      const sim::StudyCondition* chosen = nullptr;
-      for (const auto& c : study.conditions) chosen = c.name == options.condition ? &c : chosen;
-      if (options.condition.empty() || !options.seed) {
-        errors << "corridor-sim: run: a study file needs --condition NAME and --seed S (as "
-                  "recorded in its trials.jsonl)\n";
-        return 2;
-      }
-      if (chosen == nullptr) {
-        std::string names;
-        for (const auto& c : study.conditions) names += (names.empty() ? "" : ", ") + c.name;
-        errors << "corridor-sim: --condition " << options.condition
-               << ": the study has no such condition (it has " << names << ")\n";
-        return 2;
-      }
-      index = -1;
-      for (int i = 0; i < study.trials && index < 0; ++i) {
-        if (sim::trialSeed(study.seed, chosen->name, i) == *options.seed) index = i;
-      }
-      if (index < 0) {
-        errors << "corridor-sim: --seed: no trial of condition '" << chosen->name
-               << "' has this seed\n";
-        return 2;
-      }
-      scenario = sim::trialScenario(study, *chosen, index);
-      condition = chosen->name;
-    } else {
-      scenario = sim::loadScenarioSpec(options.scenario_file);
-    }
-  } catch (const sim::SpecError& e) {
-    errors << e.what() << '\n';
-    return 2;
-  }
+  const auto selection =
+      selectTrial("run", options.scenario_file, options.condition, options.seed, errors);
+  if (!selection) return 2;
+  const sim::ScenarioSpec& scenario = selection->scenario;
   if (!options.out_dir.empty() && !makeResultFolder(options.out_dir, options.overwrite, errors))
     return 2;
-  sim::Trial trial(scenario, options.seed.value_or(scenario.seed), condition, index);
+  sim::Trial trial(scenario, selection->seed, selection->condition, selection->index);
   const sim::TrialRecord& r = trial.run();
   if (options.json) {
     out << sim::toJsonLine(r) << '\n';

@@ -11,33 +11,14 @@
 #include "sim/render/gl_canvas.h"
 #include "sim/render/trial_views.h"
 #include "sim/scenario_spec.h"
-#include "sim/spec_error.h"
-#include "sim/spec_file.h"
 #include "sim/trial.h"
 #include "sim/trial_record_json.h"
 #include "tools/output_folder.h"
+#include "tools/trial_selection.h"
 
 namespace corridor::tools {
 
 namespace {
-
-// Loads a scenario (not a study or any other kind); on failure writes one line and returns false.
-bool loadScenario(const std::string& command, const std::string& path, sim::ScenarioSpec& scenario,
-                  std::ostream& errors) {
-  try {
-    const sim::SpecKind kind = sim::validateSpecFile(path);
-    if (kind != sim::SpecKind::kScenario) {
-      errors << "corridor-sim: " << command << ": " << path << ": expected a scenario file, got a "
-             << sim::specKindName(kind) << " file\n";
-      return false;
-    }
-    scenario = sim::loadScenarioSpec(path);
-  } catch (const sim::SpecError& e) {
-    errors << e.what() << '\n';
-    return false;
-  }
-  return true;
-}
 
 bool checkTime(const std::string& command, double at_s, std::ostream& errors) {
   if (!std::isfinite(at_s) || at_s < 0.0) {
@@ -81,11 +62,12 @@ int runSnapshotCommand(const SnapshotOptions& options, std::ostream& out, std::o
     return 2;
   }
   if (options.at_s && !checkTime("snapshot", *options.at_s, errors)) return 2;
-  sim::ScenarioSpec scenario;
-  if (!loadScenario("snapshot", options.scenario_file, scenario, errors)) return 2;
+  const auto selection =
+      selectTrial("snapshot", options.scenario_file, options.condition, options.seed, errors);
+  if (!selection) return 2;
   if (!preparePngPath(options.out_file, errors)) return 2;
 
-  sim::Trial trial(scenario, options.seed.value_or(scenario.seed));
+  sim::Trial trial(selection->scenario, selection->seed, selection->condition, selection->index);
   if (options.at_s) {
     trial.runUntil(*options.at_s);
     reportEarlyEnd(trial, *options.at_s, out);
@@ -109,11 +91,12 @@ int runSnapshotCommand(const SnapshotOptions& options, std::ostream& out, std::o
 
 int runFramesCommand(const FramesOptions& options, std::ostream& out, std::ostream& errors) {
   if (!checkTime("frames", options.at_s, errors)) return 2;
-  sim::ScenarioSpec scenario;
-  if (!loadScenario("frames", options.scenario_file, scenario, errors)) return 2;
+  const auto selection =
+      selectTrial("frames", options.scenario_file, options.condition, options.seed, errors);
+  if (!selection) return 2;
   if (!makeResultFolder(options.out_dir, options.overwrite, errors)) return 2;
 
-  sim::Trial trial(scenario, options.seed.value_or(scenario.seed));
+  sim::Trial trial(selection->scenario, selection->seed, selection->condition, selection->index);
   trial.runUntil(options.at_s);
   // The first frame is taken by the first step: "--at 0" means that one.
   if (trial.lastFrame().depth_m.empty()) trial.step();

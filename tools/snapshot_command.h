@@ -9,7 +9,8 @@ namespace corridor::tools {
 
 /// What `corridor-sim snapshot` is asked to do: one picture of a trial at a moment.
 struct SnapshotOptions {
-  std::string scenario_file;
+  std::string scenario_file;          ///< a scenario, or a study (then `condition` and `seed`)
+  std::string condition;              ///< for a study file: the condition of the trial
   std::optional<std::uint64_t> seed;  ///< default: the scenario's
   std::string view = "top";           ///< top | chase
   std::optional<double> at_s;         ///< default: the end of the trial
@@ -23,7 +24,8 @@ int runSnapshotCommand(const SnapshotOptions& options, std::ostream& out, std::o
 
 /// What `corridor-sim frames` is asked to do: the navigator's view of one frame.
 struct FramesOptions {
-  std::string scenario_file;
+  std::string scenario_file;          ///< a scenario, or a study (then `condition` and `seed`)
+  std::string condition;              ///< for a study file: the condition of the trial
   std::optional<std::uint64_t> seed;  ///< default: the scenario's
   double at_s = 0.0;                  ///< the last frame at or before this time
   std::string out_dir;

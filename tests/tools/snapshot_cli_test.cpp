@@ -105,7 +105,8 @@ TEST_F(SnapshotCli, ANonScenarioFileIsRefused) {
       runCli("snapshot " + kSource + "/worlds/paper_corridor.yaml --out " + path("x/never.png"));
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(lines(r.output), 1) << r.output;
-  EXPECT_NE(r.output.find("expected a scenario file, got a world file"), std::string::npos)
+  EXPECT_NE(r.output.find("expected a scenario or a study file, got a world file"),
+            std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(path("x")));
 }
@@ -140,6 +141,40 @@ TEST_F(SnapshotCli, FramesWritesTheFrameOfThatMoment) {
   const auto panel = corridor::sim::render::readRgbPng(path("frames/panel.png"));
   EXPECT_EQ(panel.width(), 1280);
   EXPECT_EQ(panel.height(), 540);
+}
+
+TEST_F(SnapshotCli, FramesAndSnapshotTakeAFailedStudyTrialAsRunDoes) {
+  // The golden study's trial that fails: a collision with box_on_path at 8.208 s in direct sun,
+  // in the paper corridor, with the study's own 64-bit trial seed.
+  const std::string trial = kSource +
+                            "/tests/golden/golden_study.yaml --condition direct_sunlight --seed "
+                            "13887118946941569128";
+  const CliResult frames = runCli("frames " + trial + " --at 60 --out " + path("frames"));
+  ASSERT_EQ(frames.status, 0) << frames.output;
+  EXPECT_NE(frames.output.find("the trial ended (collision) at 8.21 s"), std::string::npos)
+      << frames.output;
+  std::ifstream in(path("frames/nav.json"));
+  EXPECT_NEAR(nlohmann::json::parse(in).at("stamp_s").get<double>(), 8.2, 0.05);
+  const CliResult before = runCli("frames " + trial + " --at 7.5 --out " + path("before"));
+  ASSERT_EQ(before.status, 0) << before.output;
+  EXPECT_TRUE(fs::exists(dir_ / "before" / "panel.png"));
+  const CliResult snapshot = runCli("snapshot " + trial + " --view chase --out " + path("c.png"));
+  ASSERT_EQ(snapshot.status, 0) << snapshot.output;
+  EXPECT_NE(snapshot.output.find("at 8.21 s"), std::string::npos) << snapshot.output;
+  // A seed that is no trial of the condition, and a condition a scenario does not have.
+  const CliResult wrong = runCli("frames " + kSource +
+                                 "/tests/golden/golden_study.yaml --condition night --seed "
+                                 "13887118946941569128 --at 1 --out " +
+                                 path("wrong"));
+  EXPECT_EQ(wrong.status, 2);
+  EXPECT_NE(wrong.output.find("--seed: no trial of condition 'night'"), std::string::npos);
+  const CliResult scenario =
+      runCli("snapshot " + kScenario + " --condition night --out " + path("s.png"));
+  EXPECT_EQ(scenario.status, 2);
+  EXPECT_NE(scenario.output.find("--condition night: only a study file has conditions"),
+            std::string::npos)
+      << scenario.output;
+  EXPECT_FALSE(fs::exists(dir_ / "wrong"));
 }
 
 TEST_F(SnapshotCli, RunOutDrawsTheTopViewAndForAFailureTheChaseView) {

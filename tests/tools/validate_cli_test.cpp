@@ -82,6 +82,24 @@ TEST_F(ValidateCli, GoodAndBadTogetherReportOnlyTheBad) {
   EXPECT_EQ(r.output, bad + ":2:8: drive: must be one of differential, skid_steer; got 'hover'\n");
 }
 
+TEST_F(ValidateCli, AScenarioSeedTakesTheRangeOfAStudysTrialSeeds) {
+  // The largest 64-bit seed, as --seed and trials.jsonl have them: the same trial either way.
+  const std::string scenario =
+      write("big_seed.yaml", "name: big_seed\nworld: " + kSource +
+                                 "/worlds/paper_corridor.yaml\nrobot: " + kSource +
+                                 "/worlds/robots/pioneer2at.yaml\nlighting: " + kSource +
+                                 "/scenarios/lighting/night.yaml\nkinect: {resolution: qvga}\n"
+                                 "start: {x_m: 1, y_m: -0.65}\nsuccess: {time_limit_s: 0.3}\n"
+                                 "seed: 18446744073709551615\n");
+  const Result valid = run("validate " + scenario);
+  EXPECT_EQ(valid.status, 0) << valid.output;
+  const Result from_file = run("run " + scenario + " --json");
+  const Result from_flag = run("run " + scenario + " --seed 18446744073709551615 --json");
+  EXPECT_NE(from_file.output.find("\"seed\":18446744073709551615"), std::string::npos)
+      << from_file.output;
+  EXPECT_EQ(from_file.output, from_flag.output);
+}
+
 TEST_F(ValidateCli, BadFlagsExitTwoNamingTheFlag) {
   const Result no_files = run("validate");
   EXPECT_EQ(no_files.status, 2);
