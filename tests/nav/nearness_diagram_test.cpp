@@ -112,9 +112,10 @@ TEST(NearnessDiagramTest, NarrowGapBetweenTwoBoxesIsHsnrAlongItsBisector) {
   EXPECT_LE(region.width, 45);
   EXPECT_TRUE(region.first_rising);
   EXPECT_TRUE(region.last_rising);
-  // The bisector of the gap's edges, -14.0 and 22.6 deg: 4.3 deg, within one sector.
+  // The bisector of the gap's edges, -14.0 and 22.6 deg: 4.3 deg, to half a 2-degree sector (a
+  // bisector one sector off fails).
   const double expected = 0.5 * (std::atan2(-0.3, 1.2) + std::atan2(0.5, 1.2));
-  EXPECT_NEAR(r.theta_v_rad, expected, 2.0 * kDeg);
+  EXPECT_NEAR(r.theta_v_rad, expected, 1.0 * kDeg);
   EXPECT_GT(r.theta_v_rad, 0.0);
 }
 

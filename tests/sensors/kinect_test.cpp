@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <set>
 #include <vector>
 
@@ -144,6 +145,98 @@ TEST_P(KinectNoiseAtDepth, QuantisationStepGrowsWithTheSquareOfDepth) {
 }
 
 INSTANTIATE_TEST_SUITE_P(OneTwoThreeMetres, KinectNoiseAtDepth, ::testing::Values(1.0, 2.0, 3.0));
+
+// Nguyen, Izadi & Lovell 2012 written out here from the published coefficients, apart from the
+// product's code: sigma_z = 0.0012 + 0.0019 (z - 0.4)^2 + (0.0001 / sqrt(z)) theta^2 / (pi/2 -
+// theta)^2 metres.
+double publishedAxialSigma(double z, double theta) {
+  const double ratio = theta / (std::numbers::pi / 2 - theta);
+  return 0.0012 + 0.0019 * (z - 0.4) * (z - 0.4) + 0.0001 / std::sqrt(z) * ratio * ratio;
+}
+
+TEST(Kinect, AxialSigmaIsNguyensAtHandComputedPoints) {
+  // Facing the camera: 0.0012 + 0.0019 * 0.6^2, * 1.6^2, * 2.6^2.
+  EXPECT_NEAR(Kinect::axialSigma(1.0, 0.0), 0.001884, 1e-12);
+  EXPECT_NEAR(Kinect::axialSigma(2.0, 0.0), 0.006064, 1e-12);
+  EXPECT_NEAR(Kinect::axialSigma(3.0, 0.0), 0.014044, 1e-12);
+  // At 60 degrees theta / (pi/2 - theta) = 2: 0.001884 + 0.0001 * 2^2 at 1 m; at 45 degrees it
+  // is 1: 0.0012 + 0.0019 * 3.6^2 + 0.0001 / 2 at 4 m.
+  EXPECT_NEAR(Kinect::axialSigma(1.0, std::numbers::pi / 3), 0.002284, 1e-12);
+  EXPECT_NEAR(Kinect::axialSigma(4.0, std::numbers::pi / 4), 0.025874, 1e-12);
+}
+
+// A plane through (distance, 0, 0) from the camera, turned about the vertical by `tilt` (the
+// test's scene, not a product caster).
+class TiltedPlaneCaster final : public RayCaster {
+ public:
+  TiltedPlaneCaster(double distance_m, double tilt_rad)
+      : distance_m_(distance_m), normal_(-std::cos(tilt_rad), std::sin(tilt_rad), 0.0) {}
+  void sync() override {}
+  void castRows(const Eigen::Vector3f& origin, const RayDirections& directions, int /*width*/,
+                HitImage& hits) override {
+    for (std::size_t i = 0; i < directions.size(); ++i) {
+      const Eigen::Vector3d d(directions.x[i], directions.y[i], directions.z[i]);
+      const double t = distance(origin.cast<double>(), d);
+      if (t > 0.0) {
+        hits.setHit(i, static_cast<float>(t), static_cast<float>(normal_.x()),
+                    static_cast<float>(normal_.y()), 0.0f, 0);
+      } else {
+        hits.setMiss(i);
+      }
+    }
+  }
+  void occluded(const std::vector<Segment>& segments, std::vector<std::uint8_t>& blocked) override {
+    blocked.assign(segments.size(), 0);
+  }
+  // Distance along the unit ray d from o to the plane; negative when it faces away.
+  [[nodiscard]] double distance(const Eigen::Vector3d& o, const Eigen::Vector3d& d) const {
+    const double facing = normal_.dot(d);
+    if (facing >= 0.0) return -1.0;
+    return normal_.dot(o + Eigen::Vector3d(distance_m_, 0.0, 0.0) - o) / facing;
+  }
+  [[nodiscard]] const Eigen::Vector3d& normal() const { return normal_; }
+
+ private:
+  double distance_m_;
+  Eigen::Vector3d normal_;
+};
+
+TEST(Kinect, NoiseOnATiltedPlaneFollowsNguyensAngleTerm) {
+  // At 1 m and 65 degrees the angle term (0.0001 * 2.6^2) is a third of the rest: the noise
+  // over the central pixels, each divided by the published sigma at its own depth and incidence
+  // (worked out here from the geometry), must have unit variance. With the angle term's square
+  // dropped, or the quadratic coefficient doubled, it is 30 % or more off.
+  Kinect kinect(onlyFaults(true, false), levelMount(), 5);
+  const double tilt = 65.0 * std::numbers::pi / 180.0;
+  TiltedPlaneCaster caster(1.0, tilt);
+  nav::DepthFrame frame;
+  double sum_r2 = 0.0, sum_r = 0.0;
+  int count = 0;
+  for (int f = 0; f < 4; ++f) {
+    kinect.capture(caster, Eigen::Isometry3d::Identity(), static_cast<std::uint64_t>(f), 0.0,
+                   frame);
+    const auto& k = frame.intrinsics;
+    for (int v = 0; v < k.height; ++v) {
+      for (int u = 0; u < k.width; ++u) {
+        if (std::hypot(u - k.cx_px, v - k.cy_px) > 0.17 * k.fx_px) continue;
+        const float z = frame.at(u, v);
+        if (!std::isfinite(z)) continue;
+        // The level camera looks along world x; image right is world -y, image down world -z.
+        const Eigen::Vector3d d =
+            Eigen::Vector3d(1.0, -(u - k.cx_px) / k.fx_px, -(v - k.cy_px) / k.fy_px).normalized();
+        const double true_z = caster.distance(Eigen::Vector3d::Zero(), d) * d.x();
+        const double incidence = std::acos(-caster.normal().dot(d));
+        const double r = (z - true_z) / publishedAxialSigma(true_z, incidence);
+        sum_r2 += r * r;
+        sum_r += r;
+        ++count;
+      }
+    }
+  }
+  ASSERT_GT(count, 20000);
+  EXPECT_NEAR(sum_r2 / count, 1.0, 0.04);
+  EXPECT_NEAR(sum_r / count, 0.0, 0.03);
+}
 
 TEST(Kinect, NoDepthOutsideTheRange) {
   for (const double z : {0.3, 4.5}) {

@@ -69,6 +69,16 @@ TEST(ProportionStatistics, FisherOfEqualOrNearTablesIsOne) {
   EXPECT_DOUBLE_EQ(fisherExactTwoSided(0, 0, 0, 5), 1.0);
 }
 
+TEST(ProportionStatistics, FisherCountsTablesThatTieWithTheObservedOne) {
+  // 1/1 against 4/9: with the margins fixed (5 successes in 10) the two possible tables each
+  // have probability C(9,4)/C(10,5) = C(9,5)/C(10,5) = 126/252, so both are "as extreme" and
+  // p = 1 in exact arithmetic; lgamma's rounding must not drop the tie (p would be 1/2).
+  EXPECT_NEAR(fisherExactTwoSided(1, 1, 4, 9), 1.0, 1e-12);
+  // 1/4 against 4/6: P(x) = C(4,x) C(6,5-x) / 252 = 6, 60, 120, 60, 6 (/252) for x = 0..4; the
+  // observed x = 1 ties with x = 3: p = (6 + 60 + 60 + 6) / 252.
+  EXPECT_NEAR(fisherExactTwoSided(1, 4, 4, 6), 132.0 / 252.0, 1e-12);
+}
+
 TEST(ProportionStatistics, FisherIsSymmetricInItsGroups) {
   // Equal in exact arithmetic; the sums run in a different order, so allow a few rounding steps.
   EXPECT_NEAR(fisherExactTwoSided(7, 12, 2, 10), fisherExactTwoSided(2, 10, 7, 12), 1e-14);
