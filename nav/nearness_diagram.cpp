@@ -80,6 +80,20 @@ std::string_view name(NdSituation situation) {
   return "unknown";
 }
 
+std::string_view name(NdTarget target) {
+  switch (target) {
+    case NdTarget::kGoal:
+      return "goal";
+    case NdTarget::kFirstDiscontinuity:
+      return "first_discontinuity";
+    case NdTarget::kLastDiscontinuity:
+      return "last_discontinuity";
+    case NdTarget::kNone:
+      break;
+  }
+  return "none";
+}
+
 NearnessDiagram::NearnessDiagram(const NdParams& params) : params_(params) {
   params_.validate();
   const auto n = static_cast<std::size_t>(params_.sectors);

@@ -75,6 +75,10 @@ struct NdRegion {
 /// Where the chosen direction of motion comes from.
 enum class NdTarget { kGoal, kFirstDiscontinuity, kLastDiscontinuity, kNone };
 
+/// The target's name as the navigator's debug record writes it ("goal", "first_discontinuity",
+/// "last_discontinuity", "none").
+[[nodiscard]] std::string_view name(NdTarget target);
+
 /// Everything one ND evaluation computed, for the controller and for drawing.
 struct NdResult {
   NdSituation situation = NdSituation::kNoValley;  ///< the decision tree's outcome

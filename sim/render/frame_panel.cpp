@@ -190,6 +190,16 @@ RgbImage renderMap(const FramePanelInput& in, int width, int height) {
     const Eigen::Vector2d p = f.px(d * std::cos(a), d * std::sin(a));
     image.disc(p.x(), p.y(), 2.0, kNdPoint);
   }
+  // Every region's borders, its two discontinuities, as rays from the robot (none when the one
+  // region is the whole circle).
+  for (const nav::NdRegion& region : nd.regions) {
+    if (region.width >= sectors) continue;
+    for (const int edge : {region.first, region.last + 1}) {
+      const double a = -std::numbers::pi + 2.0 * std::numbers::pi * edge / sectors;
+      const Eigen::Vector2d d(std::cos(a), std::sin(a));
+      line(image, f, 0.3 * d, std::min(max_range, half_m) * d, kRegionBorderColour, 1.0);
+    }
+  }
   const nav::RobotFootprint& fp = in.params.nd.footprint;
   const Eigen::Vector2d corners[5] = {{fp.front_m, fp.half_width_m},
                                       {-fp.rear_m, fp.half_width_m},

@@ -33,14 +33,16 @@ struct FramePanelInput {
 /// on black so that pixels without depth show as holes; the skirting lines' inlier points in red
 /// and the lines themselves. (b) The local map in the robot frame (forward up, left left): the
 /// occupancy grid (white free, black occupied, grey unknown), the skirting map's cells, both
-/// skirting lines, the reference line, the goal, the ND's obstacle points per sector, its chosen
-/// region and the direction of motion theta_v, the footprint, and the situation's name with v and
-/// w. Throws std::invalid_argument for bad options or a frame whose size does not match its
-/// intrinsics.
+/// skirting lines, the reference line, the goal, the ND's obstacle points per sector, the borders
+/// of its regions (their discontinuities), its chosen region and the direction of motion theta_v,
+/// the footprint, and the situation's name with v and w. Throws std::invalid_argument for bad
+/// options or a frame whose size does not match its intrinsics.
 [[nodiscard]] RgbImage renderFramePanel(GlCanvas& canvas, const FramePanelInput& input,
                                         const FramePanelOptions& options);
 
 /// The colour of the skirting points and lines in panel (a), for tests.
 inline constexpr Rgb kSkirtingPointColour{235, 30, 30};
+/// The colour of the ND regions' borders in panel (b), for tests.
+inline constexpr Rgb kRegionBorderColour{0, 120, 140};
 
 }  // namespace corridor::sim::render

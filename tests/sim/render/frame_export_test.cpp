@@ -151,6 +151,45 @@ TEST_F(FrameExport, NavJsonParsesAndMatchesTheNavigatorsRecord) {
   EXPECT_DOUBLE_EQ(j.at("nd").at("theta_v_rad").get<double>(), out.nd.theta_v_rad);
   EXPECT_DOUBLE_EQ(j.at("command").at("v_mps").get<double>(), out.command.linear_mps);
   EXPECT_DOUBLE_EQ(j.at("command").at("w_radps").get<double>(), out.command.angular_radps);
+  // ND's whole diagram: per-sector distances, the regions with their discontinuities, the choice.
+  const auto& nd = j.at("nd");
+  const auto& sectors = nd.at("sectors");
+  ASSERT_EQ(sectors.at("distance_m").size(), out.nd.distance_m.size());
+  for (std::size_t i = 0; i < out.nd.distance_m.size(); ++i) {
+    EXPECT_DOUBLE_EQ(sectors.at("distance_m").at(i).get<double>(), out.nd.distance_m[i]) << i;
+    EXPECT_DOUBLE_EQ(sectors.at("clearance_m").at(i).get<double>(), out.nd.clearance_m[i]) << i;
+  }
+  ASSERT_EQ(nd.at("regions").size(), out.nd.regions.size());
+  for (std::size_t k = 0; k < out.nd.regions.size(); ++k) {
+    const auto& region = nd.at("regions").at(k);
+    EXPECT_EQ(region.at("first_sector").get<int>(), out.nd.regions[k].first);
+    EXPECT_EQ(region.at("last_sector").get<int>(), out.nd.regions[k].last);
+    EXPECT_EQ(region.at("right_discontinuity_rising").get<bool>(), out.nd.regions[k].first_rising);
+  }
+  EXPECT_EQ(nd.at("chosen_region").get<int>(), out.nd.chosen_region);
+  EXPECT_EQ(nd.at("target").get<std::string>(), std::string(nav::name(out.nd.target)));
+  EXPECT_EQ(j.at("frame").get<std::string>(), "base");
+}
+
+TEST_F(FrameExport, PanelDrawsTheBordersOfNdsRegions) {
+  // The trial's frame with ND's regions replaced by one of 20 sectors ahead-left, then by none.
+  nav::NavigatorOutput out = trial_->navigation();
+  const nav::NavigatorParams& params = trial_->navigator().params();
+  const nav::PerceptionResult& perception = trial_->navigator().perception().result();
+  GlCanvas canvas;
+  const auto bordersDrawn = [&](const std::vector<nav::NdRegion>& regions) {
+    out.nd.regions = regions;
+    out.nd.chosen_region = -1;
+    const RgbImage panel = renderFramePanel(canvas, {trial_->lastFrame(), perception, out, params},
+                                            FramePanelOptions{});
+    return count(panel, kRegionBorderColour, panel.width() / 2, panel.width());
+  };
+  nav::NdRegion ahead;
+  ahead.first = 90;
+  ahead.last = 109;
+  ahead.width = 20;
+  EXPECT_GT(bordersDrawn({ahead}), 50);
+  EXPECT_EQ(bordersDrawn({}), 0);
 }
 
 TEST(NavigatorRecordJson, WritesNonFiniteNumbersAsStrings) {
