@@ -15,40 +15,54 @@ struct Slab {
   double direction_in_box[3] = {0.0, 0.0, 0.0};
 };
 
+// The slab of one box axis: a line at `o` along `d` in that axis' coordinate. Selects rather than
+// branches (a branch on these comparisons is a coin toss per pixel).
+inline bool clipToSlab(double o, double d, double h, int axis, Slab& slab) {
+  slab.direction_in_box[axis] = d;
+  if (d == 0.0) return o >= -h && o <= h;
+  const double t_low = (-h - o) / d;
+  const double t_high = (h - o) / d;
+  const double near = t_low < t_high ? t_low : t_high;
+  const double far = t_low < t_high ? t_high : t_low;
+  const bool later_entry = near > slab.enter;
+  const bool earlier_exit = far < slab.exit;
+  slab.enter = later_entry ? near : slab.enter;
+  slab.enter_axis = later_entry ? axis : slab.enter_axis;
+  slab.exit = earlier_exit ? far : slab.exit;
+  slab.exit_axis = earlier_exit ? axis : slab.exit_axis;
+  return true;
+}
+
 // The line's interval inside the box; false when it misses. Written component by component so
-// that no library or vector code changes the order of the operations.
+// that no library or vector code changes the order of the operations. A box whose axes are the
+// world's skips the rotation, which gives the same bits (1 x + 0 y + 0 z is x).
 bool lineInBox(const ExactBox& box, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                Slab& slab) {
   const double rx = origin.x() - box.center.x();
   const double ry = origin.y() - box.center.y();
   const double rz = origin.z() - box.center.z();
-  for (int a = 0; a < 3; ++a) {
-    const double o = box.axes(0, a) * rx + box.axes(1, a) * ry + box.axes(2, a) * rz;
-    const double d = box.axes(0, a) * direction.x() + box.axes(1, a) * direction.y() +
-                     box.axes(2, a) * direction.z();
-    slab.direction_in_box[a] = d;
-    const double h = box.half_extents[a];
-    if (d == 0.0) {
-      if (o < -h || o > h) return false;
-      continue;
-    }
-    const double t_low = (-h - o) / d;
-    const double t_high = (h - o) / d;
-    const double near = t_low < t_high ? t_low : t_high;
-    const double far = t_low < t_high ? t_high : t_low;
-    if (near > slab.enter) {
-      slab.enter = near;
-      slab.enter_axis = a;
-    }
-    if (far < slab.exit) {
-      slab.exit = far;
-      slab.exit_axis = a;
+  bool inside = true;
+  if (box.axis_aligned) {
+    inside = clipToSlab(rx, direction.x(), box.half_extents.x(), 0, slab) &&
+             clipToSlab(ry, direction.y(), box.half_extents.y(), 1, slab) &&
+             clipToSlab(rz, direction.z(), box.half_extents.z(), 2, slab);
+  } else {
+    for (int a = 0; a < 3 && inside; ++a) {
+      const double o = box.axes(0, a) * rx + box.axes(1, a) * ry + box.axes(2, a) * rz;
+      const double d = box.axes(0, a) * direction.x() + box.axes(1, a) * direction.y() +
+                       box.axes(2, a) * direction.z();
+      inside = clipToSlab(o, d, box.half_extents[a], a, slab);
     }
   }
-  return slab.enter <= slab.exit;
+  return inside && slab.enter <= slab.exit;
 }
 
 }  // namespace
+
+ExactBox makeExactBox(const Eigen::Matrix3d& axes, const Eigen::Vector3d& center,
+                      const Eigen::Vector3d& half_extents, int body_id) {
+  return {axes, center, half_extents, body_id, axes == Eigen::Matrix3d::Identity()};
+}
 
 bool rayMeetsBox(const ExactBox& box, const Eigen::Vector3d& origin,
                  const Eigen::Vector3d& direction, ExactBoxHit& hit) {

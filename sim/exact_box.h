@@ -14,7 +14,13 @@ struct ExactBox {
   Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();
   /// The world's body id of the solid the box belongs to.
   int body_id = -1;
+  /// True when `axes` is exactly the identity: the tests then skip the rotation (same bits).
+  bool axis_aligned = false;
 };
+
+/// A box from its pose, half extents and body id, with `axis_aligned` worked out.
+ExactBox makeExactBox(const Eigen::Matrix3d& axes, const Eigen::Vector3d& center,
+                      const Eigen::Vector3d& half_extents, int body_id);
 
 /// Where a ray first meets a box's surface.
 struct ExactBoxHit {

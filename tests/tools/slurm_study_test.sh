@@ -5,6 +5,8 @@
 #     trials.jsonl of one unsharded `corridor-sim study` run;
 #  2. a failing shard leaves the merge job CANCELLED (not pending, not completed), and
 #     tools/slurm/wait.sh reports that with a non-zero exit.
+# The shards here run on one node; on a mixed cluster the bytes agree as long as every node is of
+# the reference arithmetic class (x86-64-v3), which merge checks (tests/tools/arithmetic_class_test).
 # Installs the Slurm packages when missing (tools/deps.sh: services never started, nothing
 # removed); exits 77, which CTest reports as skipped, when they cannot be had, or when slurmd
 # cannot start for a reason of the machine (no cgroup file system, as in some containers).
