@@ -21,16 +21,12 @@ constexpr int kLanes = kTile * kTile;
 constexpr int kStreamTiles = 16;  // tiles per rtcIntersectNM call
 // Segments stop this fraction short of their end so the target surface itself does not count.
 constexpr float kSegmentEndFraction = 1.0f - 1e-4f;
-// Embree's meshes are the boxes' faces, each widened in its own plane by this much past its edges.
-// Embree only proposes candidates; each is decided by the exact test of sim/exact_box.h, so that
-// no answer depends on the kernels Embree picks for the CPU (their float errors near an edge are
-// about 1e-5 m in a 15 m corridor): a ray that meets a face exactly, even on its edge, meets the
-// widened face for certain, at the same distance up to those errors.
-constexpr double kFaceWideningM = 2e-4;
-// How far beyond the nearest exact hit Embree must still look: more than its error in a
-// distance, so that a box met exactly at, or a hair before, that hit is always proposed.
-constexpr double kLookBeyondM = 1e-4;
-constexpr double kLookBeyondRelative = 1e-5;
+// Embree's meshes are the boxes grown by this much on every side. Embree only proposes
+// candidates; each is decided by the exact test of sim/exact_box.h, so that no answer depends on
+// the kernels Embree picks for the CPU (their float errors near an edge are about 1e-5 m in a
+// 15 m corridor): any box a ray meets exactly, its grown mesh meets for certain, at least this
+// much earlier along the ray.
+constexpr double kCandidateGrowthM = 2e-4;
 
 // The pixels of one tile: its first column and row, and how many of each lie inside the rows
 // being cast (a tile at the image's right or bottom edge may be cut).
@@ -112,9 +108,9 @@ Eigen::Vector3d rayDirection(RTCRayN* ray, unsigned n, unsigned i) {
 }
 
 // Intersection filter: tests each candidate box exactly and keeps the nearest exact hit (the
-// lower box on a tie). Until there is one, candidates are rejected so that Embree keeps looking;
-// then each is accepted with the ray cut back to a little beyond it, which loses nothing: a box
-// met exactly at or before the nearest hit has a widened face Embree meets before that limit.
+// lower box on a tie). A candidate nearer than that hit is rejected, so that Embree keeps looking;
+// one at or beyond it is accepted with the ray cut back to it, which loses nothing: a box met
+// exactly before the nearest hit is proposed before it too.
 void keepNearestExactHit(const RTCFilterFunctionNArguments* args) {
   const auto& context = *reinterpret_cast<const CastContext*>(args->context);
   for (unsigned i = 0; i < args->N; ++i) {
@@ -130,15 +126,12 @@ void keepNearestExactHit(const RTCFilterFunctionNArguments* args) {
                            (hit.distance == nearest.distance && box < nearest.box));
       if (nearer) nearest = {hit.distance, box, box, hit.normal};
     }
-    if (nearest.box < 0) {
-      args->valid[i] = 0;  // no exact hit yet: Embree must keep looking everywhere
-      continue;
+    float& candidate_distance = RTCRayN_tfar(args->ray, args->N, i);
+    if (nearest.distance <= candidate_distance) {
+      candidate_distance = static_cast<float>(nearest.distance);
+    } else {
+      args->valid[i] = 0;
     }
-    // Accepted, with the ray cut back to just beyond the nearest exact hit. (Embree takes the
-    // filter's tfar as the new limit; it lies below the limit before this candidate, which was
-    // set the same way or is infinite, so nothing Embree has already passed over is lost.)
-    RTCRayN_tfar(args->ray, args->N, i) = static_cast<float>(
-        nearest.distance + kLookBeyondM + kLookBeyondRelative * nearest.distance);
   }
 }
 
@@ -198,27 +191,8 @@ ExactBox exactBox(const Eigen::Isometry3d& pose, const Eigen::Vector3d& half_ext
   return makeExactBox(pose.linear(), pose.translation(), half_extents, body);
 }
 
-// The box's six faces as Embree's candidates: each a rectangle in its face's plane, widened by
-// kFaceWideningM past the box's edges, as two triangles (triangle t belongs to face t / 2, as in
-// appendBoxMesh). Four corners a face, so that faces share no vertex.
-void appendCandidateFaces(const Eigen::Isometry3d& pose, const Eigen::Vector3d& half_extents,
-                          std::vector<Eigen::Vector3f>& vertices,
-                          std::vector<std::array<std::uint32_t, 3>>& triangles) {
-  for (int axis = 0; axis < 3; ++axis) {
-    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-    for (const double side : {-1.0, 1.0}) {
-      const auto base = static_cast<std::uint32_t>(vertices.size());
-      for (const auto& [su, sv] : {std::pair{-1.0, -1.0}, {1.0, -1.0}, {1.0, 1.0}, {-1.0, 1.0}}) {
-        Eigen::Vector3d local;
-        local[axis] = side * half_extents[axis];
-        local[u] = su * (half_extents[u] + kFaceWideningM);
-        local[v] = sv * (half_extents[v] + kFaceWideningM);
-        vertices.push_back((pose * local).cast<float>());
-      }
-      triangles.push_back({base, base + 1, base + 2});
-      triangles.push_back({base, base + 2, base + 3});
-    }
-  }
+Eigen::Vector3d grown(const Eigen::Vector3d& half_extents) {
+  return half_extents + Eigen::Vector3d::Constant(kCandidateGrowthM);
 }
 
 }  // namespace
@@ -255,7 +229,7 @@ struct EmbreeRayCaster::Impl {
     for (std::size_t id = 0; id < solids.size(); ++id) {
       const Solid& s = solids[id];
       if (s.mass_kg > 0.0) continue;
-      appendCandidateFaces(solidPose(s), s.half_extents_m, vertices, triangles);
+      appendBoxMesh(solidPose(s), grown(s.half_extents_m), vertices, triangles);
       boxes.push_back(exactBox(solidPose(s), s.half_extents_m, static_cast<int>(id)));
     }
     const unsigned static_id = attachMesh(vertices, triangles, RTC_BUILD_QUALITY_HIGH);
@@ -267,7 +241,7 @@ struct EmbreeRayCaster::Impl {
       vertices.clear();
       triangles.clear();
       const Eigen::Isometry3d pose = world.bodyPose(static_cast<int>(id));
-      appendCandidateFaces(pose, s.half_extents_m, vertices, triangles);
+      appendBoxMesh(pose, grown(s.half_extents_m), vertices, triangles);
       const unsigned geom_id = attachMesh(vertices, triangles, RTC_BUILD_QUALITY_LOW);
       if (first_box_of_geometry.size() <= geom_id) first_box_of_geometry.resize(geom_id + 1, 0);
       first_box_of_geometry[geom_id] = static_cast<int>(boxes.size());
@@ -336,7 +310,7 @@ void EmbreeRayCaster::sync() {
     exact = exactBox(pose, exact.half_extents, exact.body_id);
     vertices.clear();
     triangles.clear();
-    appendCandidateFaces(pose, exact.half_extents, vertices, triangles);
+    appendBoxMesh(pose, grown(exact.half_extents), vertices, triangles);
     auto* v =
         static_cast<float*>(rtcGetGeometryBufferData(box.geometry, RTC_BUFFER_TYPE_VERTEX, 0));
     for (std::size_t i = 0; i < vertices.size(); ++i) {

@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "sim/exact_box.h"
+#include "sim/pioneer.h"
+#include "sim/robot_spec.h"
 #include "sim/solid_mesh.h"
 #include "sim/world.h"
 
@@ -38,18 +40,21 @@ std::vector<ExactBox> worldBoxes(const World& world) {
 
 // A VGA pinhole camera's unit rays, 0.39 m above the floor at (x, y), turned by `yaw` and pitched
 // 12 degrees down.
-sensors::RayDirections cameraRays(double yaw) {
+sensors::RayDirections cameraRays(double yaw, double pitch = 0.21, int width = 640,
+                                  int height = 480) {
   const Eigen::Matrix3d turn = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-                                Eigen::AngleAxisd(0.21, Eigen::Vector3d::UnitY()))
+                                Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()))
                                    .toRotationMatrix();
+  const double f = 571.26 * width / 640.0;
   sensors::RayDirections rays;
-  rays.resize(640 * 480);
-  for (int v = 0; v < 480; ++v) {
-    for (int u = 0; u < 640; ++u) {
+  rays.resize(static_cast<std::size_t>(width) * height);
+  for (int v = 0; v < height; ++v) {
+    for (int u = 0; u < width; ++u) {
       // Robot frame: x forward, y left, z up.
       const Eigen::Vector3d d =
-          turn * Eigen::Vector3d(1.0, -(u - 319.5) / 571.26, -(v - 239.5) / 571.26).normalized();
-      const auto i = static_cast<std::size_t>(v) * 640 + u;
+          turn * Eigen::Vector3d(1.0, -(u - 0.5 * (width - 1)) / f, -(v - 0.5 * (height - 1)) / f)
+                     .normalized();
+      const auto i = static_cast<std::size_t>(v) * width + u;
       rays.x[i] = static_cast<float>(d.x());
       rays.y[i] = static_cast<float>(d.y());
       rays.z[i] = static_cast<float>(d.z());
@@ -59,6 +64,47 @@ sensors::RayDirections cameraRays(double yaw) {
 }
 
 bool sameBits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// Casts `rays` from `origin` and checks every pixel against the nearest exact hit over all
+// boxes, bit for bit; returns how many pixels hit something.
+int expectNearestExactHits(EmbreeRayCaster& caster, const std::vector<ExactBox>& boxes,
+                           const Eigen::Vector3f& origin, const sensors::RayDirections& rays,
+                           int width) {
+  sensors::HitImage image;
+  image.resize(rays.size());
+  caster.castRows(origin, rays, width, image);
+  int hits = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const Eigen::Vector3d d(rays.x[i], rays.y[i], rays.z[i]);
+    double best = std::numeric_limits<double>::infinity();
+    int best_box = -1;
+    ExactBoxHit best_hit;
+    for (std::size_t b = 0; b < boxes.size(); ++b) {
+      ExactBoxHit hit;
+      if (rayMeetsBox(boxes[b], origin.cast<double>(), d, hit) && hit.distance < best) {
+        best = hit.distance;
+        best_box = static_cast<int>(b);
+        best_hit = hit;
+      }
+    }
+    if (best_box < 0) {
+      EXPECT_EQ(image.surface_id[i], -1) << "pixel " << i;
+      if (image.surface_id[i] != -1) return -1;
+      continue;
+    }
+    ++hits;
+    const bool same = image.surface_id[i] == boxes[static_cast<std::size_t>(best_box)].body_id &&
+                      sameBits(image.distance_m[i], static_cast<float>(best)) &&
+                      sameBits(image.normal_x[i], static_cast<float>(best_hit.normal.x())) &&
+                      sameBits(image.normal_y[i], static_cast<float>(best_hit.normal.y())) &&
+                      sameBits(image.normal_z[i], static_cast<float>(best_hit.normal.z()));
+    EXPECT_TRUE(same) << "pixel " << i << ": caster " << image.surface_id[i] << " at "
+                      << image.distance_m[i] << ", exact "
+                      << boxes[static_cast<std::size_t>(best_box)].body_id << " at " << best;
+    if (!same) return -1;
+  }
+  return hits;
+}
 
 TEST(EmbreeRayCaster, EveryPixelIsTheNearestExactHitOverAllBoxes) {
   const World world(loadWorldSpec(kSource + "/worlds/paper_corridor.yaml"));
@@ -70,38 +116,65 @@ TEST(EmbreeRayCaster, EveryPixelIsTheNearestExactHitOverAllBoxes) {
   // Down the corridor, towards the windows and the far wall, and back at the entrance.
   for (const double yaw : {0.0, 0.9, -1.4, 3.0}) {
     const sensors::RayDirections rays = cameraRays(yaw);
-    sensors::HitImage image;
-    image.resize(rays.size());
-    caster.castRows(origin, rays, 640, image);
-    for (std::size_t i = 0; i < rays.size(); ++i) {
-      const Eigen::Vector3d d(rays.x[i], rays.y[i], rays.z[i]);
-      double best = std::numeric_limits<double>::infinity();
-      int best_box = -1;
-      ExactBoxHit best_hit;
-      for (std::size_t b = 0; b < boxes.size(); ++b) {
-        ExactBoxHit hit;
-        if (rayMeetsBox(boxes[b], origin.cast<double>(), d, hit) && hit.distance < best) {
-          best = hit.distance;
-          best_box = static_cast<int>(b);
-          best_hit = hit;
-        }
-      }
-      ++pixels;
-      if (best_box < 0) {
-        ASSERT_EQ(image.surface_id[i], -1) << "pixel " << i << " yaw " << yaw;
-        continue;
-      }
-      ++hits;
-      ASSERT_EQ(image.surface_id[i], boxes[static_cast<std::size_t>(best_box)].body_id)
-          << "pixel " << i << " yaw " << yaw;
-      ASSERT_TRUE(sameBits(image.distance_m[i], static_cast<float>(best))) << "pixel " << i;
-      ASSERT_TRUE(sameBits(image.normal_x[i], static_cast<float>(best_hit.normal.x())));
-      ASSERT_TRUE(sameBits(image.normal_y[i], static_cast<float>(best_hit.normal.y())));
-      ASSERT_TRUE(sameBits(image.normal_z[i], static_cast<float>(best_hit.normal.z())));
-    }
+    const int h = expectNearestExactHits(caster, boxes, origin, rays, 640);
+    ASSERT_GE(h, 0) << "yaw " << yaw;
+    hits += h;
+    pixels += static_cast<int>(rays.size());
   }
   EXPECT_GT(hits, pixels / 2);  // the views see mostly walls and floor
   EXPECT_LT(hits, pixels);      // and some sky through the windows or over the walls
+}
+
+TEST(EmbreeRayCaster, EveryPixelIsExactFromManyPosesInEveryCorridor) {
+  // Poses along each corridor, near its boxes, pillars and door recesses, looking every way.
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (const char* name : {"paper_corridor", "narrow_doors_corridor", "wide_pillars_corridor"}) {
+    const World world(loadWorldSpec(kSource + "/worlds/" + name + ".yaml"));
+    EmbreeRayCaster caster(world);
+    caster.sync();
+    const std::vector<ExactBox> boxes = worldBoxes(world);
+    for (int k = 0; k < 40; ++k) {
+      const Eigen::Vector3f origin(static_cast<float>(1.0 + 13.0 * unit(random)),
+                                   static_cast<float>(-1.0 + 2.0 * unit(random)),
+                                   static_cast<float>(0.2 + 0.4 * unit(random)));
+      const sensors::RayDirections rays =
+          cameraRays(6.3 * unit(random), -0.2 + 0.8 * unit(random), 320, 240);
+      ASSERT_GE(expectNearestExactHits(caster, boxes, origin, rays, 320), 0)
+          << name << ", pose " << k;
+    }
+  }
+}
+
+TEST(EmbreeRayCaster, APushedBoxIsExactWhereverItWent) {
+  // The robot pushes box_on_path down the corridor (it turns and tilts a little); the caster's
+  // moved mesh and exact box follow it.
+  World world(loadWorldSpec(kSource + "/worlds/paper_corridor.yaml"));
+  EmbreeRayCaster caster(world);
+  Pioneer robot(world, loadRobotSpec(kSource + "/worlds/robots/pioneer2at.yaml"),
+                {4.5, -0.95, 0.0});
+  robot.command({0.4, 0.05});
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int second = 0; second < 6; ++second) {
+    for (int i = 0; i < 240; ++i) {
+      robot.beforePhysicsStep();
+      world.step();
+      robot.afterPhysicsStep();
+    }
+    caster.sync();
+    const std::vector<ExactBox> boxes = worldBoxes(world);
+    const Eigen::Vector3d box = world.bodyPose(world.findBody("box_on_path")).translation();
+    for (int k = 0; k < 4; ++k) {
+      // From about a metre behind the box, looking at it.
+      const Eigen::Vector3f origin(static_cast<float>(box.x() - 1.0 - 0.5 * unit(random)),
+                                   static_cast<float>(box.y() - 0.3 + 0.6 * unit(random)),
+                                   static_cast<float>(0.2 + 0.4 * unit(random)));
+      const sensors::RayDirections rays = cameraRays(-0.3 + 0.6 * unit(random), 0.3, 320, 240);
+      ASSERT_GE(expectNearestExactHits(caster, boxes, origin, rays, 320), 0)
+          << "second " << second << ", pose " << k;
+    }
+  }
 }
 
 TEST(EmbreeRayCaster, ASegmentIsBlockedExactlyWhenABoxSurfaceCrossesIt) {
