@@ -98,7 +98,6 @@ Kinect::Kinect(const KinectParams& params, const nav::CameraMount& mount, std::u
     camera_ray_y_[v] = static_cast<float>((v - intrinsics_.cy_px) / intrinsics_.fy_px);
   }
   scratch_.resize(static_cast<std::size_t>(params_.threads));
-  const double lateral_scale = intrinsics_.fx_px / 571.26;  // the lateral noise was measured at VGA
   const double grazing_start = params_.grazing_start_deg * kDegToRad;
   angle_lateral_sigma_px_.resize(kAngleTableSize);
   angle_grazing_keep_.resize(kAngleTableSize);
@@ -110,9 +109,7 @@ Kinect::Kinect(const KinectParams& params, const nav::CameraMount& mount, std::u
     const auto at = static_cast<std::size_t>(k);
     // A switched-off fault is a neutral table (see SourceTermConstants).
     angle_lateral_sigma_px_[at] =
-        params_.faults.lateral_noise
-            ? static_cast<float>(lateral_scale * (params_.lateral_sigma_vga_px + 0.035 * t_ratio))
-            : 0.0f;
+        params_.faults.lateral_noise ? static_cast<float>(lateralSigmaPx(theta)) : 0.0f;
     angle_grazing_keep_[at] =
         !params_.faults.grazing_dropout || theta <= grazing_start
             ? 1.0f
@@ -198,6 +195,12 @@ double Kinect::axialSigma(double z_m, double incidence_rad) {
   const double theta = std::min(std::abs(incidence_rad), kMaxModelAngleRad);
   const double ratio = theta / (std::numbers::pi / 2 - theta);
   return nguyenAxialSigma(z_m, ratio * ratio);
+}
+
+double Kinect::lateralSigmaPx(double incidence_rad) const {
+  const double t = std::min(std::abs(incidence_rad), kMaxModelAngleRad);
+  const double lateral_scale = intrinsics_.fx_px / 571.26;  // the lateral noise was measured at VGA
+  return lateral_scale * (params_.lateral_sigma_vga_px + 0.035 * (t / (std::numbers::pi / 2 - t)));
 }
 
 double Kinect::quantisationStep(double z_m) const {

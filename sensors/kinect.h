@@ -102,6 +102,10 @@ class Kinect {
   [[nodiscard]] const KinectFrameStats& lastStats() const { return stats_; }
   /// Model standard deviation of the axial noise at depth z and incidence angle (Nguyen 2012).
   [[nodiscard]] static double axialSigma(double z_m, double incidence_rad);
+  /// Model standard deviation of the lateral noise, in this camera's pixels, at an incidence angle
+  /// (Nguyen 2012: 0.8 + 0.035 theta / (pi/2 - theta) pixels at VGA, the 0.8 being
+  /// `lateral_sigma_vga_px`; scaled by the focal length at other resolutions).
+  [[nodiscard]] double lateralSigmaPx(double incidence_rad) const;
   /// Depth step of the disparity quantisation at depth z.
   [[nodiscard]] double quantisationStep(double z_m) const;
 

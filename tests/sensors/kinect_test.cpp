@@ -165,6 +165,22 @@ TEST(Kinect, AxialSigmaIsNguyensAtHandComputedPoints) {
   EXPECT_NEAR(Kinect::axialSigma(4.0, std::numbers::pi / 4), 0.025874, 1e-12);
 }
 
+TEST(Kinect, LateralSigmaIsNguyensAtHandComputedAngles) {
+  // 0.8 + 0.035 theta / (pi/2 - theta) pixels at VGA: the ratio is 0, 1, 2 at 0, 45 and 60
+  // degrees; beyond the model's 85 degrees it stays at 85's, where the ratio is 17.
+  KinectParams vga;
+  vga.resolution = KinectResolution::kVga;
+  const Kinect kinect(vga, levelMount(), 1);
+  EXPECT_NEAR(kinect.lateralSigmaPx(0.0), 0.8, 1e-12);
+  EXPECT_NEAR(kinect.lateralSigmaPx(std::numbers::pi / 4), 0.835, 1e-12);
+  EXPECT_NEAR(kinect.lateralSigmaPx(std::numbers::pi / 3), 0.87, 1e-12);
+  EXPECT_NEAR(kinect.lateralSigmaPx(89.0 * std::numbers::pi / 180.0), 0.8 + 0.035 * 17.0, 1e-9);
+  // At QVGA the same angle spans half as many pixels (focal 285.63 against 571.26 px).
+  KinectParams qvga;
+  qvga.resolution = KinectResolution::kQvga;
+  EXPECT_NEAR(Kinect(qvga, levelMount(), 1).lateralSigmaPx(std::numbers::pi / 3), 0.435, 1e-9);
+}
+
 // A plane through (distance, 0, 0) from the camera, turned about the vertical by `tilt` (the
 // test's scene, not a product caster).
 class TiltedPlaneCaster final : public RayCaster {
