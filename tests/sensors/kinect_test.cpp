@@ -12,11 +12,19 @@
 namespace corridor::sensors {
 namespace {
 
+// A test scene of one plane: nothing moves and nothing blocks a segment.
+class PlaneCaster : public RayCaster {
+ public:
+  void sync() override {}
+  void occluded(const std::vector<Segment>& segments, std::vector<std::uint8_t>& blocked) override {
+    blocked.assign(segments.size(), 0);
+  }
+};
+
 // A plane x = distance facing the camera (the test's scene, not a product caster).
-class FacingPlaneCaster final : public RayCaster {
+class FacingPlaneCaster final : public PlaneCaster {
  public:
   explicit FacingPlaneCaster(double distance_m) : distance_m_(distance_m) {}
-  void sync() override {}
   void castRows(const Eigen::Vector3f& origin, const RayDirections& directions, int /*width*/,
                 HitImage& hits) override {
     for (std::size_t i = 0; i < directions.size(); ++i) {
@@ -27,9 +35,6 @@ class FacingPlaneCaster final : public RayCaster {
         hits.setMiss(i);
       }
     }
-  }
-  void occluded(const std::vector<Segment>& segments, std::vector<std::uint8_t>& blocked) override {
-    blocked.assign(segments.size(), 0);
   }
 
  private:
@@ -183,11 +188,10 @@ TEST(Kinect, LateralSigmaIsNguyensAtHandComputedAngles) {
 
 // A plane through (distance, 0, 0) from the camera, turned about the vertical by `tilt` (the
 // test's scene, not a product caster).
-class TiltedPlaneCaster final : public RayCaster {
+class TiltedPlaneCaster final : public PlaneCaster {
  public:
   TiltedPlaneCaster(double distance_m, double tilt_rad)
       : distance_m_(distance_m), normal_(-std::cos(tilt_rad), std::sin(tilt_rad), 0.0) {}
-  void sync() override {}
   void castRows(const Eigen::Vector3f& origin, const RayDirections& directions, int /*width*/,
                 HitImage& hits) override {
     for (std::size_t i = 0; i < directions.size(); ++i) {
@@ -200,9 +204,6 @@ class TiltedPlaneCaster final : public RayCaster {
         hits.setMiss(i);
       }
     }
-  }
-  void occluded(const std::vector<Segment>& segments, std::vector<std::uint8_t>& blocked) override {
-    blocked.assign(segments.size(), 0);
   }
   // Distance along the unit ray d from o to the plane; negative when it faces away.
   [[nodiscard]] double distance(const Eigen::Vector3d& o, const Eigen::Vector3d& d) const {

@@ -16,10 +16,7 @@ class ArithmeticClass : public ScratchFolderTest {
  protected:
   void SetUp() override {
     ScratchFolderTest::SetUp();
-    write("short.yaml", "name: short\nworld: " + kSource + "/worlds/paper_corridor.yaml\nrobot: " +
-                            kSource + "/worlds/robots/pioneer2at.yaml\nlighting: " + kSource +
-                            "/scenarios/lighting/night.yaml\nkinect: {resolution: qvga}\n"
-                            "start: {x_m: 1, y_m: -0.65}\nsuccess: {time_limit_s: 0.5}\n");
+    write("short.yaml", shortNightScenarioYaml("0.5"));
     study_ = write("study.yaml",
                    "name: classes\nscenario: short.yaml\ntrials: 2\nseed: 4\nconditions:\n"
                    "  - {name: night}\n");

@@ -39,6 +39,16 @@ inline CliResult runCli(const std::string& arguments, const std::string& environ
   return result;
 }
 
+/// A short scenario for CLI tests: the paper corridor at night, QVGA, started at the entrance,
+/// ending after `time_limit_s` of simulated time (written as YAML, e.g. "0.5").
+inline std::string shortNightScenarioYaml(const std::string& time_limit_s) {
+  return "name: short\nworld: " + kSource + "/worlds/paper_corridor.yaml\nrobot: " + kSource +
+         "/worlds/robots/pioneer2at.yaml\nlighting: " + kSource +
+         "/scenarios/lighting/night.yaml\nkinect: {resolution: qvga}\n"
+         "start: {x_m: 1, y_m: -0.65}\nsuccess: {time_limit_s: " +
+         time_limit_s + "}\n";
+}
+
 /// The whole content of a file ("" when it cannot be read).
 inline std::string readWholeFile(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);

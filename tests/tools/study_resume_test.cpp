@@ -24,10 +24,7 @@ class StudyResume : public ScratchFolderTest {
  protected:
   void SetUp() override {
     ScratchFolderTest::SetUp();
-    write("short.yaml", "name: short\nworld: " + kSource + "/worlds/paper_corridor.yaml\nrobot: " +
-                            kSource + "/worlds/robots/pioneer2at.yaml\nlighting: " + kSource +
-                            "/scenarios/lighting/night.yaml\nkinect: {resolution: qvga}\n"
-                            "start: {x_m: 1, y_m: -0.65}\nsuccess: {time_limit_s: 1.5}\n");
+    write("short.yaml", shortNightScenarioYaml("1.5"));
     study_ = write("study.yaml",
                    "name: resumable\nscenario: short.yaml\ntrials: 4\nseed: 8\nconditions:\n"
                    "  - {name: night}\n  - {name: day, lighting: " +

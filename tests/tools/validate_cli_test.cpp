@@ -85,12 +85,8 @@ TEST_F(ValidateCli, GoodAndBadTogetherReportOnlyTheBad) {
 TEST_F(ValidateCli, AScenarioSeedTakesTheRangeOfAStudysTrialSeeds) {
   // The largest 64-bit seed, as --seed and trials.jsonl have them: the same trial either way.
   const std::string scenario =
-      write("big_seed.yaml", "name: big_seed\nworld: " + kSource +
-                                 "/worlds/paper_corridor.yaml\nrobot: " + kSource +
-                                 "/worlds/robots/pioneer2at.yaml\nlighting: " + kSource +
-                                 "/scenarios/lighting/night.yaml\nkinect: {resolution: qvga}\n"
-                                 "start: {x_m: 1, y_m: -0.65}\nsuccess: {time_limit_s: 0.3}\n"
-                                 "seed: 18446744073709551615\n");
+      write("big_seed.yaml",
+            corridor::testing::shortNightScenarioYaml("0.3") + "seed: 18446744073709551615\n");
   const Result valid = run("validate " + scenario);
   EXPECT_EQ(valid.status, 0) << valid.output;
   const Result from_file = run("run " + scenario + " --json");
