@@ -10,9 +10,14 @@ exe=$(realpath "$1")
 golden=$(realpath "$2")/tests/golden
 if [ $# -ge 4 ]; then
   export CORRIDOR_VECTOR_ISA=$3 CORRIDOR_EMBREE_ISA=$4
-  if [ "$3" = avx512 ] && ! grep -qw avx512f /proc/cpuinfo; then
-    echo "SKIPPED: this CPU has no AVX-512"
-    exit 77
+  if [ "$3" = avx512 ]; then
+    # The AVX-512 path needs x86-64-v4's five extensions (sensors/kernel_paths.cpp).
+    for flag in avx512f avx512vl avx512bw avx512dq avx512cd; do
+      if ! grep -qw "$flag" /proc/cpuinfo; then
+        echo "SKIPPED: this CPU lacks $flag, which the AVX-512 path needs"
+        exit 77
+      fi
+    done
   fi
 fi
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/corridor-golden.XXXXXX")
