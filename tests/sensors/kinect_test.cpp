@@ -61,9 +61,10 @@ nav::CameraMount levelMount() {
   return m;
 }
 
-// Depths of the pixels within about 10 deg of the optical axis over `frames` frames.
-std::vector<double> centralDepths(Kinect& kinect, FacingPlaneCaster& caster, int frames) {
-  std::vector<double> depths;
+// Calls visit(u, v, depth, intrinsics) for every valid pixel within about 10 deg of the optical
+// axis over `frames` frames of a level camera at the origin.
+template <typename Visit>
+void forEachCentralDepth(Kinect& kinect, RayCaster& caster, int frames, Visit&& visit) {
   nav::DepthFrame frame;
   for (int f = 0; f < frames; ++f) {
     kinect.capture(caster, Eigen::Isometry3d::Identity(), static_cast<std::uint64_t>(f), 0.0,
@@ -73,10 +74,18 @@ std::vector<double> centralDepths(Kinect& kinect, FacingPlaneCaster& caster, int
       for (int u = 0; u < k.width; ++u) {
         if (std::hypot(u - k.cx_px, v - k.cy_px) > 0.17 * k.fx_px) continue;
         const float z = frame.at(u, v);
-        if (std::isfinite(z)) depths.push_back(z);
+        if (std::isfinite(z)) visit(u, v, z, k);
       }
     }
   }
+}
+
+// Depths of the pixels within about 10 deg of the optical axis over `frames` frames.
+std::vector<double> centralDepths(Kinect& kinect, FacingPlaneCaster& caster, int frames) {
+  std::vector<double> depths;
+  forEachCentralDepth(kinect, caster, frames, [&](int, int, float z, const nav::CameraIntrinsics&) {
+    depths.push_back(z);
+  });
   return depths;
 }
 
@@ -226,18 +235,10 @@ TEST(Kinect, NoiseOnATiltedPlaneFollowsNguyensAngleTerm) {
   Kinect kinect(onlyFaults(true, false), levelMount(), 5);
   const double tilt = 65.0 * std::numbers::pi / 180.0;
   TiltedPlaneCaster caster(1.0, tilt);
-  nav::DepthFrame frame;
   double sum_r2 = 0.0, sum_r = 0.0;
   int count = 0;
-  for (int f = 0; f < 4; ++f) {
-    kinect.capture(caster, Eigen::Isometry3d::Identity(), static_cast<std::uint64_t>(f), 0.0,
-                   frame);
-    const auto& k = frame.intrinsics;
-    for (int v = 0; v < k.height; ++v) {
-      for (int u = 0; u < k.width; ++u) {
-        if (std::hypot(u - k.cx_px, v - k.cy_px) > 0.17 * k.fx_px) continue;
-        const float z = frame.at(u, v);
-        if (!std::isfinite(z)) continue;
+  forEachCentralDepth(
+      kinect, caster, 4, [&](int u, int v, float z, const nav::CameraIntrinsics& k) {
         // The level camera looks along world x; image right is world -y, image down world -z.
         const Eigen::Vector3d d =
             Eigen::Vector3d(1.0, -(u - k.cx_px) / k.fx_px, -(v - k.cy_px) / k.fy_px).normalized();
@@ -247,9 +248,7 @@ TEST(Kinect, NoiseOnATiltedPlaneFollowsNguyensAngleTerm) {
         sum_r2 += r * r;
         sum_r += r;
         ++count;
-      }
-    }
-  }
+      });
   ASSERT_GT(count, 20000);
   EXPECT_NEAR(sum_r2 / count, 1.0, 0.04);
   EXPECT_NEAR(sum_r / count, 0.0, 0.03);
