@@ -257,12 +257,10 @@ void NearnessDiagram::discontinuityTarget(int inside, int outside, double* angle
   *range_m = mid.norm();
 }
 
-void NearnessDiagram::solve(const Eigen::Vector2d& goal_base) {
+void NearnessDiagram::sectorise() {
   const int n = params_.sectors;
   const double w = params_.discontinuityThreshold();
-  const double ds = params_.security_distance_m;
   NdResult& r = result_;
-
   // Sectorise: nearest obstacle per sector, its clearance from the rectangle, PND and RND.
   r.nearest_boundary_m = params_.max_range_m;
   for (int i = 0; i < n; ++i) {
@@ -284,16 +282,10 @@ void NearnessDiagram::solve(const Eigen::Vector2d& goal_base) {
       r.rnd[k] = 0.0;
     }
   }
-  r.goal_angle_rad = std::atan2(goal_base.y(), goal_base.x());
-  r.goal_sector = sectorOf(r.goal_angle_rad);
-  const double goal_range = goal_base.norm();
+}
 
-  findRegions();
-  for (NdRegion& region : r.regions) {
-    const int from_first = (r.goal_sector - region.first + n) % n;
-    region.contains_goal = from_first < region.width;
-  }
-
+void NearnessDiagram::chooseTarget(double goal_range) {
+  NdResult& r = result_;
   // Choose the region: the goal itself when it is in view and reachable, else the navigable
   // rising discontinuity nearest (in sectors) to the goal sector.
   r.chosen_region = -1;
@@ -307,60 +299,60 @@ void NearnessDiagram::solve(const Eigen::Vector2d& goal_base) {
     r.target = NdTarget::kGoal;
     r.target_angle_rad = r.goal_angle_rad;
   } else {
-    candidates_.clear();
-    auto sectorDistance = [&](int s) {
-      const int a = std::abs(s - r.goal_sector);
-      return std::min(a, n - a);
-    };
-    for (std::size_t i = 0; i < r.regions.size(); ++i) {
-      const NdRegion& region = r.regions[i];
-      if (region.first_rising)
-        candidates_.push_back({sectorDistance(region.first), static_cast<int>(i), true});
-      if (region.last_rising)
-        candidates_.push_back({sectorDistance(region.last), static_cast<int>(i), false});
+    chooseDiscontinuity();
+  }
+}
+
+void NearnessDiagram::chooseDiscontinuity() {
+  const int n = params_.sectors;
+  NdResult& r = result_;
+  candidates_.clear();
+  auto sectorDistance = [&](int s) {
+    const int a = std::abs(s - r.goal_sector);
+    return std::min(a, n - a);
+  };
+  for (std::size_t i = 0; i < r.regions.size(); ++i) {
+    const NdRegion& region = r.regions[i];
+    if (region.first_rising)
+      candidates_.push_back({sectorDistance(region.first), static_cast<int>(i), true});
+    if (region.last_rising)
+      candidates_.push_back({sectorDistance(region.last), static_cast<int>(i), false});
+  }
+  // Insertion sort: stable like std::stable_sort, without its per-call temporary buffer.
+  for (std::size_t i = 1; i < candidates_.size(); ++i) {
+    const Candidate moving = candidates_[i];
+    std::size_t j = i;
+    for (; j > 0 && candidates_[j - 1].distance > moving.distance; --j) {
+      candidates_[j] = candidates_[j - 1];
     }
-    // Insertion sort: stable like std::stable_sort, without its per-call temporary buffer.
-    for (std::size_t i = 1; i < candidates_.size(); ++i) {
-      const Candidate moving = candidates_[i];
-      std::size_t j = i;
-      for (; j > 0 && candidates_[j - 1].distance > moving.distance; --j) {
-        candidates_[j] = candidates_[j - 1];
-      }
-      candidates_[j] = moving;
-    }
-    for (const Candidate& candidate : candidates_) {
-      const NdRegion& region = r.regions[static_cast<std::size_t>(candidate.region)];
-      const int inside = candidate.at_first ? region.first : region.last;
-      const int outside = candidate.at_first ? prev(region.first) : next(region.last);
-      double angle = 0.0;
-      double range = 0.0;
-      discontinuityTarget(inside, outside, &angle, &range);
-      if (reachable(angle, range, /*clear_path=*/false)) {
-        r.chosen_region = candidate.region;
-        r.target =
-            candidate.at_first ? NdTarget::kFirstDiscontinuity : NdTarget::kLastDiscontinuity;
-        r.target_angle_rad = angle;
-        break;
-      }
+    candidates_[j] = moving;
+  }
+  for (const Candidate& candidate : candidates_) {
+    const NdRegion& region = r.regions[static_cast<std::size_t>(candidate.region)];
+    const int inside = candidate.at_first ? region.first : region.last;
+    const int outside = candidate.at_first ? prev(region.first) : next(region.last);
+    double angle = 0.0;
+    double range = 0.0;
+    discontinuityTarget(inside, outside, &angle, &range);
+    if (reachable(angle, range, /*clear_path=*/false)) {
+      r.chosen_region = candidate.region;
+      r.target = candidate.at_first ? NdTarget::kFirstDiscontinuity : NdTarget::kLastDiscontinuity;
+      r.target_angle_rad = angle;
+      break;
     }
   }
+}
 
-  if (r.target == NdTarget::kNone) {
-    r.situation = NdSituation::kNoValley;
-    r.low_safety = r.nearest_boundary_m <= ds;
-    r.closest_left_sector = -1;
-    r.closest_right_sector = -1;
-    r.theta_unclipped_rad = r.goal_angle_rad;
-    r.theta_v_rad = std::clamp(r.goal_angle_rad, -kPi / 2, kPi / 2);
-    return;
-  }
-
+void NearnessDiagram::findClosestObstacles(double& left_clearance, double& right_clearance) {
+  const int n = params_.sectors;
+  NdResult& r = result_;
+  const double ds = params_.security_distance_m;
   // Closest obstacles within d_s on either side of the target direction: a left one limits
   // turning left.
   r.closest_left_sector = -1;
   r.closest_right_sector = -1;
-  double left_clearance = std::numeric_limits<double>::infinity();
-  double right_clearance = std::numeric_limits<double>::infinity();
+  left_clearance = std::numeric_limits<double>::infinity();
+  right_clearance = std::numeric_limits<double>::infinity();
   for (int i = 0; i < n; ++i) {
     const double clearance = r.clearance_m[static_cast<std::size_t>(i)];
     if (clearance < 0.0 || clearance > ds) continue;
@@ -377,14 +369,20 @@ void NearnessDiagram::solve(const Eigen::Vector2d& goal_base) {
     }
   }
   r.low_safety = r.closest_left_sector >= 0 || r.closest_right_sector >= 0;
+}
 
+double NearnessDiagram::highSafetyDirection(NdSituation& high) const {
+  const int n = params_.sectors;
+  const double w = params_.discontinuityThreshold();
+  const double ds = params_.security_distance_m;
+  const NdResult& r = result_;
   // The high-safety direction of the chosen region (also the starting point of the LS laws).
   // Angles stay unwrapped (offsets from a bearing in (-pi, pi]) until the very end.
   const NdRegion* region =
       r.chosen_region >= 0 ? &r.regions[static_cast<std::size_t>(r.chosen_region)] : nullptr;
   const bool wide = region != nullptr && region->width > params_.wide_valley_fraction * n;
   double partial = r.target_angle_rad;
-  NdSituation high = NdSituation::kHighSafetyGoalRegion;
+  high = NdSituation::kHighSafetyGoalRegion;
   if (r.target != NdTarget::kGoal) {
     if (wide) {
       // HSWR: pass the rising discontinuity's obstacle at d_s from the robot's side.
@@ -400,11 +398,15 @@ void NearnessDiagram::solve(const Eigen::Vector2d& goal_base) {
       high = NdSituation::kHighSafetyNarrowRegion;
     }
   }
+  return partial;
+}
 
+double NearnessDiagram::lowSafetyDirection(double partial, double left_clearance,
+                                           double right_clearance) {
+  const double ds = params_.security_distance_m;
+  NdResult& r = result_;
   double theta = partial;
-  if (!r.low_safety) {
-    r.situation = high;
-  } else if (r.closest_left_sector >= 0 && r.closest_right_sector >= 0) {
+  if (r.closest_left_sector >= 0 && r.closest_right_sector >= 0) {
     // LS2: centre between the closest obstacles on both sides, turning away from the nearer one
     // in proportion to the imbalance of their clearances.
     r.situation = NdSituation::kLowSafety2;
@@ -428,6 +430,40 @@ void NearnessDiagram::solve(const Eigen::Vector2d& goal_base) {
         wrapAngle(r.obstacle_angle_rad[static_cast<std::size_t>(o)] + kPi - partial);
     theta = partial + (1.0 - c) * away;
   }
+  return theta;
+}
+
+void NearnessDiagram::solve(const Eigen::Vector2d& goal_base) {
+  const int n = params_.sectors;
+  const double ds = params_.security_distance_m;
+  NdResult& r = result_;
+
+  sectorise();
+  r.goal_angle_rad = std::atan2(goal_base.y(), goal_base.x());
+  r.goal_sector = sectorOf(r.goal_angle_rad);
+  findRegions();
+  for (NdRegion& region : r.regions) {
+    const int from_first = (r.goal_sector - region.first + n) % n;
+    region.contains_goal = from_first < region.width;
+  }
+  chooseTarget(goal_base.norm());
+
+  if (r.target == NdTarget::kNone) {
+    r.situation = NdSituation::kNoValley;
+    r.low_safety = r.nearest_boundary_m <= ds;
+    r.closest_left_sector = -1;
+    r.closest_right_sector = -1;
+    r.theta_unclipped_rad = r.goal_angle_rad;
+    r.theta_v_rad = std::clamp(r.goal_angle_rad, -kPi / 2, kPi / 2);
+    return;
+  }
+  double left_clearance = 0.0, right_clearance = 0.0;
+  findClosestObstacles(left_clearance, right_clearance);
+  NdSituation high = NdSituation::kHighSafetyGoalRegion;
+  const double partial = highSafetyDirection(high);
+  const double theta =
+      r.low_safety ? lowSafetyDirection(partial, left_clearance, right_clearance) : partial;
+  if (!r.low_safety) r.situation = high;
   // Clip the unwrapped angle: a blend that went clockwise past -pi stays a right turn (wrapping
   // first would make it +pi - epsilon, a left turn: Player's LS clamp bug).
   r.theta_unclipped_rad = theta;

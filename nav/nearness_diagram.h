@@ -133,7 +133,20 @@ class NearnessDiagram {
   void clearSectors();
   void addPoint(const Eigen::Vector2d& point_base);
   void solve(const Eigen::Vector2d& goal_base);
+  // The stages of solve(), in order. Sectorise: nearest obstacle per sector, its clearance, PND
+  // and RND.
+  void sectorise();
   void findRegions();
+  // The goal when it is in view and reachable, else the navigable rising discontinuity nearest
+  // the goal sector (chooseDiscontinuity).
+  void chooseTarget(double goal_range);
+  void chooseDiscontinuity();
+  // The closest obstacles within d_s either side of the target direction, and low safety.
+  void findClosestObstacles(double& left_clearance, double& right_clearance);
+  // The chosen region's high-safety direction (HSGR, HSWR or HSNR), unwrapped.
+  [[nodiscard]] double highSafetyDirection(NdSituation& high) const;
+  // LS1 or LS2 from the high-safety direction; sets the situation.
+  double lowSafetyDirection(double partial, double left_clearance, double right_clearance);
   /// Player's navigability test towards a target; with `clear_path`, also no obstacle within the
   /// security distance of the robot's sides along the way (the test for heading straight at the
   /// goal).
