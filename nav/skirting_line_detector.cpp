@@ -76,13 +76,19 @@ void SkirtingLineDetector::detect(const std::vector<Eigen::Vector3f>& points_bas
   if (points_base.size() < static_cast<std::size_t>(params_.min_votes) || max_radius <= 0.0) {
     return;
   }
-  const int n_rho = params_.n_rho;
-  const int n_theta = params_.n_theta;
   // Signed rho: with theta in [0, pi) a non-negative rho covers only the lines on one side.
   const double half_range = max_radius * (1.0 + 1e-9);
-  rho_step_m_ = 2.0 * half_range / n_rho;
-  const double inverse_step = 1.0 / rho_step_m_;
+  rho_step_m_ = 2.0 * half_range / params_.n_rho;
+  vote(points_base, half_range);
+  findPeaks();
+  pickLines(points_base, half_range);
+}
 
+void SkirtingLineDetector::vote(const std::vector<Eigen::Vector3f>& points_base,
+                                double half_range) {
+  const int n_rho = params_.n_rho;
+  const int n_theta = params_.n_theta;
+  const double inverse_step = 1.0 / rho_step_m_;
   // Voting: each point adds one to the cell of every theta bin its curve passes.
   std::fill(accumulator_.begin(), accumulator_.end(), 0u);
   for (const Eigen::Vector3f& p : points_base) {
@@ -95,7 +101,11 @@ void SkirtingLineDetector::detect(const std::vector<Eigen::Vector3f>& points_bas
       ++row[r];
     }
   }
+}
 
+void SkirtingLineDetector::findPeaks() {
+  const int n_rho = params_.n_rho;
+  const int n_theta = params_.n_theta;
   // Local maxima over the 8-neighbourhood; across theta = 0 / pi the line (theta, rho) is
   // (theta + pi, -rho), i.e. rho bin r becomes n_rho - 1 - r.
   auto votesAt = [&](int t, int r) -> std::uint32_t {
@@ -134,7 +144,11 @@ void SkirtingLineDetector::detect(const std::vector<Eigen::Vector3f>& points_bas
     if (a.theta_index != b.theta_index) return a.theta_index < b.theta_index;
     return a.rho_index < b.rho_index;
   });
+}
 
+void SkirtingLineDetector::pickLines(const std::vector<Eigen::Vector3f>& points_base,
+                                     double half_range) {
+  const int n_theta = params_.n_theta;
   // Strongest peak on each side that refines to a real line.
   const double theta_step = std::numbers::pi / n_theta;
   int tried_left = 0;

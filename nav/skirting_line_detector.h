@@ -65,6 +65,12 @@ class SkirtingLineDetector {
     std::uint32_t votes;
   };
 
+  // The stages of detect(): the Hough votes of every point (rho within +-half_range), the
+  // accumulator's local maxima strongest first, and on each side the first peak that refines to
+  // a line.
+  void vote(const std::vector<Eigen::Vector3f>& points_base, double half_range);
+  void findPeaks();
+  void pickLines(const std::vector<Eigen::Vector3f>& points_base, double half_range);
   // Refines a Hough line into `line`; false when it ends too short or with too few inliers.
   bool refine(const std::vector<Eigen::Vector3f>& points, double theta, double rho,
               SkirtingLine& line, std::vector<int>& inliers) const;
