@@ -35,25 +35,25 @@ corridor_test(sensors_tests SOURCES sensors/kinect_intrinsics_test.cpp sensors/k
               sensors/lighting_test.cpp sensors/projector_shadows_test.cpp LIBS corridor_sensors)
 corridor_test(sim_tests
   SOURCES
-    sim/closed_loop_test.cpp
-    sim/corridor_solids_test.cpp
-    sim/depth_export_test.cpp
-    sim/drive_limiter_test.cpp
-    sim/embree_ray_caster_test.cpp
-    sim/exact_box_test.cpp
-    sim/kinect_world_test.cpp
-    sim/pioneer_test.cpp
-    sim/proportion_statistics_test.cpp
-    sim/robot_spec_loader_test.cpp
-    sim/spec_text_test.cpp
-    sim/trial_faults_test.cpp
-    sim/trial_test.cpp
-    sim/study_merge_test.cpp
-    sim/study_report_test.cpp
-    sim/study_spec_test.cpp
-    sim/trial_record_json_test.cpp
-    sim/world_spec_loader_test.cpp
-    sim/world_test.cpp
+    sim/casting/embree_ray_caster_test.cpp
+    sim/casting/kinect_world_test.cpp
+    sim/experiment/closed_loop_test.cpp
+    sim/experiment/proportion_statistics_test.cpp
+    sim/experiment/study_merge_test.cpp
+    sim/experiment/study_report_test.cpp
+    sim/experiment/trial_faults_test.cpp
+    sim/experiment/trial_record_json_test.cpp
+    sim/experiment/trial_test.cpp
+    sim/geometry/exact_box_test.cpp
+    sim/io/depth_export_test.cpp
+    sim/physics/corridor_solids_test.cpp
+    sim/physics/drive_limiter_test.cpp
+    sim/physics/pioneer_test.cpp
+    sim/physics/world_test.cpp
+    sim/spec/robot_spec_loader_test.cpp
+    sim/spec/spec_text_test.cpp
+    sim/spec/study_spec_test.cpp
+    sim/spec/world_spec_loader_test.cpp
   LIBS corridor_sim)
 corridor_test(render_tests
   SOURCES

@@ -1,11 +1,11 @@
 #include "tools/build_identity_json.h"
 
-#include "sim/build_identity.h"
+#include "sim/experiment/build_identity.h"
 
 namespace corridor::tools {
 
 nlohmann::ordered_json buildIdentityJson() {
-  const sim::BuildIdentity& b = sim::buildIdentity();
+  const sim::experiment::BuildIdentity& b = sim::experiment::buildIdentity();
   nlohmann::ordered_json j;
   j["commit"] = b.commit;
   j["compiler"] = b.compiler;

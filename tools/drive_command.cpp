@@ -8,12 +8,12 @@
 #include <iomanip>
 #include <sstream>
 
-#include "sim/pioneer.h"
-#include "sim/robot_spec.h"
-#include "sim/spec_error.h"
-#include "sim/trial_record_json.h"
-#include "sim/world.h"
-#include "sim/world_spec.h"
+#include "sim/experiment/trial_record_json.h"
+#include "sim/physics/pioneer.h"
+#include "sim/physics/world.h"
+#include "sim/spec/robot_spec.h"
+#include "sim/spec/spec_error.h"
+#include "sim/spec/world_spec.h"
 
 namespace corridor::tools {
 
@@ -22,20 +22,20 @@ constexpr double kTrajectoryPeriodS = 0.1;  // 10 Hz, as trials record
 }
 
 int runDrive(const DriveOptions& options, std::ostream& out, std::ostream& errors) {
-  sim::WorldSpec world_spec;
-  sim::RobotSpec robot_spec;
+  sim::spec::WorldSpec world_spec;
+  sim::spec::RobotSpec robot_spec;
   try {
-    world_spec = sim::loadWorldSpec(options.world_file);
-    robot_spec = sim::loadRobotSpec(options.robot_file);
-  } catch (const sim::SpecError& e) {
+    world_spec = sim::spec::loadWorldSpec(options.world_file);
+    robot_spec = sim::spec::loadRobotSpec(options.robot_file);
+  } catch (const sim::spec::SpecError& e) {
     errors << e.what() << '\n';
     return 2;
   }
-  sim::World world(world_spec);
+  sim::physics::World world(world_spec);
   const nav::Pose2 start{
       std::isnan(options.start_x_m) ? world_spec.entrance_x_m : options.start_x_m,
       options.start_y_m, options.start_yaw_rad};
-  sim::Pioneer robot(world, robot_spec, start);
+  sim::physics::Pioneer robot(world, robot_spec, start);
   robot.command({options.linear_mps, options.angular_radps});
 
   std::ostringstream csv;
@@ -61,7 +61,7 @@ int runDrive(const DriveOptions& options, std::ostream& out, std::ostream& error
 
   if (!options.trajectory_csv.empty()) {
     try {
-      sim::writeFileAtomically(options.trajectory_csv, csv.str());
+      sim::experiment::writeFileAtomically(options.trajectory_csv, csv.str());
     } catch (const std::exception& e) {
       errors << options.trajectory_csv << ": cannot write the trajectory (" << e.what() << ")\n";
       return 2;

@@ -4,11 +4,11 @@
 #include <iomanip>
 #include <sstream>
 
+#include "sim/experiment/trial.h"
+#include "sim/experiment/trial_record_json.h"
 #include "sim/render/gl_canvas.h"
 #include "sim/render/trial_views.h"
-#include "sim/scenario_spec.h"
-#include "sim/trial.h"
-#include "sim/trial_record_json.h"
+#include "sim/spec/scenario_spec.h"
 #include "tools/build_identity_json.h"
 #include "tools/output_folder.h"
 #include "tools/trial_selection.h"
@@ -17,7 +17,8 @@ namespace corridor::tools {
 
 namespace {
 
-void printSummary(std::ostream& out, const sim::ScenarioSpec& scenario, const sim::TrialRecord& r) {
+void printSummary(std::ostream& out, const sim::spec::ScenarioSpec& scenario,
+                  const sim::experiment::TrialRecord& r) {
   out << std::fixed << std::setprecision(3);
   out << scenario.name << " (seed " << r.seed << ", " << scenario.lighting_name
       << "): " << r.outcome;
@@ -36,28 +37,28 @@ int runTrialCommand(const RunOptions& options, std::ostream& out, std::ostream& 
   const auto selection =
       selectTrial("run", options.scenario_file, options.condition, options.seed, errors);
   if (!selection) return 2;
-  const sim::ScenarioSpec& scenario = selection->scenario;
+  const sim::spec::ScenarioSpec& scenario = selection->scenario;
   if (!options.out_dir.empty() && !makeResultFolder(options.out_dir, options.overwrite, errors))
     return 2;
-  sim::Trial trial(scenario, selection->seed, selection->condition, selection->index);
-  const sim::TrialRecord& r = trial.run();
+  sim::experiment::Trial trial(scenario, selection->seed, selection->condition, selection->index);
+  const sim::experiment::TrialRecord& r = trial.run();
   if (options.json) {
-    out << sim::toJsonLine(r) << '\n';
+    out << sim::experiment::toJsonLine(r) << '\n';
   } else {
     printSummary(out, scenario, r);
   }
   if (!options.out_dir.empty()) {
     const std::filesystem::path dir(options.out_dir);
     // The trial's own facts, as trials.jsonl has them, and what computed them.
-    auto trial_json = nlohmann::ordered_json::parse(sim::toJsonLine(r));
+    auto trial_json = nlohmann::ordered_json::parse(sim::experiment::toJsonLine(r));
     trial_json["build"] = buildIdentityJson();
-    sim::writeFileAtomically((dir / "trial.json").string(), trial_json.dump() + "\n");
+    sim::experiment::writeFileAtomically((dir / "trial.json").string(), trial_json.dump() + "\n");
     std::ostringstream csv;
     csv << std::setprecision(9) << "t_s,x_m,y_m,yaw_rad\n";
     for (const auto& s : r.trajectory) {
       csv << s.t_s << ',' << s.x_m << ',' << s.y_m << ',' << s.yaw_rad << '\n';
     }
-    sim::writeFileAtomically((dir / "trajectory.csv").string(), csv.str());
+    sim::experiment::writeFileAtomically((dir / "trajectory.csv").string(), csv.str());
     // The trial stands at its end: for a failure, the chase view shows the moment it failed.
     const bool failed = r.outcome != "success";
     try {

@@ -6,13 +6,13 @@
 #include <iomanip>
 #include <stdexcept>
 
-#include "sim/depth_export.h"
-#include "sim/navigator_record_json.h"
+#include "sim/experiment/trial.h"
+#include "sim/experiment/trial_record_json.h"
+#include "sim/io/depth_export.h"
+#include "sim/io/navigator_record_json.h"
 #include "sim/render/gl_canvas.h"
 #include "sim/render/trial_views.h"
-#include "sim/scenario_spec.h"
-#include "sim/trial.h"
-#include "sim/trial_record_json.h"
+#include "sim/spec/scenario_spec.h"
 #include "tools/output_folder.h"
 #include "tools/trial_selection.h"
 
@@ -29,7 +29,7 @@ bool checkTime(const std::string& command, double at_s, std::ostream& errors) {
   return true;
 }
 
-void reportEarlyEnd(const sim::Trial& trial, double at_s, std::ostream& out) {
+void reportEarlyEnd(const sim::experiment::Trial& trial, double at_s, std::ostream& out) {
   if (trial.finished() && trial.time() + 1e-9 < at_s) {
     out << "the trial ended (" << trial.record().outcome << ") at " << std::fixed
         << std::setprecision(2) << trial.time() << " s, before --at " << at_s
@@ -67,7 +67,8 @@ int runSnapshotCommand(const SnapshotOptions& options, std::ostream& out, std::o
   if (!selection) return 2;
   if (!preparePngPath(options.out_file, errors)) return 2;
 
-  sim::Trial trial(selection->scenario, selection->seed, selection->condition, selection->index);
+  sim::experiment::Trial trial(selection->scenario, selection->seed, selection->condition,
+                               selection->index);
   if (options.at_s) {
     trial.runUntil(*options.at_s);
     reportEarlyEnd(trial, *options.at_s, out);
@@ -96,7 +97,8 @@ int runFramesCommand(const FramesOptions& options, std::ostream& out, std::ostre
   if (!selection) return 2;
   if (!makeResultFolder(options.out_dir, options.overwrite, errors)) return 2;
 
-  sim::Trial trial(selection->scenario, selection->seed, selection->condition, selection->index);
+  sim::experiment::Trial trial(selection->scenario, selection->seed, selection->condition,
+                               selection->index);
   trial.runUntil(options.at_s);
   // The first frame is taken by the first step: "--at 0" means that one.
   if (trial.lastFrame().depth_m.empty()) trial.step();
@@ -106,12 +108,12 @@ int runFramesCommand(const FramesOptions& options, std::ostream& out, std::ostre
     // The picture first: if OSMesa fails, nothing of this frame is written.
     sim::render::GlCanvas canvas;
     const sim::render::RgbImage panel = sim::render::trialFramePanel(canvas, trial);
-    sim::writeDepthPng(trial.lastFrame(), (dir / "depth.png").string());
-    sim::writeCloudPcd(trial.lastFrame(), (dir / "cloud.pcd").string());
+    sim::io::writeDepthPng(trial.lastFrame(), (dir / "depth.png").string());
+    sim::io::writeCloudPcd(trial.lastFrame(), (dir / "cloud.pcd").string());
     panel.writePng((dir / "panel.png").string());
-    sim::writeFileAtomically(
+    sim::experiment::writeFileAtomically(
         (dir / "nav.json").string(),
-        sim::navigatorRecordJson(trial.navigation(), trial.navigator().perception().result()));
+        sim::io::navigatorRecordJson(trial.navigation(), trial.navigator().perception().result()));
   } catch (const std::runtime_error& e) {
     errors << "corridor-sim: frames: " << e.what() << '\n';
     return 2;

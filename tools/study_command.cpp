@@ -16,14 +16,14 @@
 #include <thread>
 #include <utility>
 
+#include "sim/experiment/study.h"
+#include "sim/experiment/study_merge.h"
+#include "sim/experiment/study_report.h"
+#include "sim/experiment/trial_record_json.h"
 #include "sim/render/gl_canvas.h"
 #include "sim/render/sweep_plot.h"
 #include "sim/render/trial_views.h"
-#include "sim/spec_error.h"
-#include "sim/study.h"
-#include "sim/study_merge.h"
-#include "sim/study_report.h"
-#include "sim/trial_record_json.h"
+#include "sim/spec/spec_error.h"
 #include "tools/build_identity_json.h"
 #include "tools/output_folder.h"
 #include "tools/study_progress.h"
@@ -42,7 +42,7 @@ constexpr char kJournal[] = "trials.journal.jsonl";
 struct StudyMeta {
   std::string name;
   std::vector<std::string> conditions;
-  std::map<std::string, sim::PaperCount> paper;
+  std::map<std::string, sim::spec::PaperCount> paper;
   std::string sweep_axis;
   std::map<std::string, double> sweep_values;
   std::string study_file;
@@ -98,13 +98,15 @@ StudyMeta readMeta(const std::string& path) {
 }
 
 void writeResults(const std::filesystem::path& dir, const StudyMeta& meta,
-                  const std::vector<sim::TrialRecord>& records,
+                  const std::vector<sim::experiment::TrialRecord>& records,
                   const std::vector<std::string>& report_extra = {}) {
   std::string lines;
-  for (const auto& r : records) lines += sim::toJsonLine(r) + "\n";
-  sim::writeFileAtomically((dir / "trials.jsonl").string(), lines);
-  const auto summaries = sim::summarise(records, meta.conditions, meta.paper, meta.sweep_values);
-  sim::writeFileAtomically((dir / "summary.csv").string(), sim::summaryCsv(summaries));
+  for (const auto& r : records) lines += sim::experiment::toJsonLine(r) + "\n";
+  sim::experiment::writeFileAtomically((dir / "trials.jsonl").string(), lines);
+  const auto summaries =
+      sim::experiment::summarise(records, meta.conditions, meta.paper, meta.sweep_values);
+  sim::experiment::writeFileAtomically((dir / "summary.csv").string(),
+                                       sim::experiment::summaryCsv(summaries));
   std::vector<std::string> extra_lines;
   // A sweep gets its plot (a shard that owns no trial of any condition has no point to draw),
   // linked before the other pictures.
@@ -116,15 +118,17 @@ void writeResults(const std::filesystem::path& dir, const StudyMeta& meta,
     if (!report_extra.empty()) extra_lines.push_back("");
   }
   extra_lines.insert(extra_lines.end(), report_extra.begin(), report_extra.end());
-  sim::writeFileAtomically((dir / "report.md").string(),
-                           sim::reportMarkdown(meta.name, summaries, extra_lines, meta.sweep_axis));
-  sim::writeFileAtomically((dir / "study.json").string(), metaJson(meta));
+  sim::experiment::writeFileAtomically(
+      (dir / "report.md").string(),
+      sim::experiment::reportMarkdown(meta.name, summaries, extra_lines, meta.sweep_axis));
+  sim::experiment::writeFileAtomically((dir / "study.json").string(), metaJson(meta));
 }
 
 // Draws one top view per condition into `dir` and returns the report's lines linking them; adds
 // the file names to `pictures`. Throws std::runtime_error if OSMesa or a file write fails.
-std::vector<std::string> drawTopViews(const std::filesystem::path& dir, const sim::StudySpec& study,
-                                      const std::vector<sim::TrialRecord>& records,
+std::vector<std::string> drawTopViews(const std::filesystem::path& dir,
+                                      const sim::spec::StudySpec& study,
+                                      const std::vector<sim::experiment::TrialRecord>& records,
                                       std::vector<std::string>& pictures) {
   std::vector<std::string> lines = {"## Top views", ""};
   sim::render::GlCanvas canvas;
@@ -182,36 +186,36 @@ class StopOnSignal {
 // The trials a resumed study already has: its trials.jsonl and the journal of the run that was
 // stopped. Each must belong to this study (condition, index within the trial count and shard,
 // and the seed the study derives for it).
-std::vector<sim::TrialRecord> finishedTrials(const std::filesystem::path& dir,
-                                             const sim::StudySpec& study, int shard, int shards,
-                                             std::ostream& out) {
-  std::vector<sim::TrialRecord> all;
+std::vector<sim::experiment::TrialRecord> finishedTrials(const std::filesystem::path& dir,
+                                                         const sim::spec::StudySpec& study,
+                                                         int shard, int shards, std::ostream& out) {
+  std::vector<sim::experiment::TrialRecord> all;
   if (std::filesystem::exists(dir / "trials.jsonl"))
-    all = sim::readTrialsJsonl((dir / "trials.jsonl").string());
+    all = sim::experiment::readTrialsJsonl((dir / "trials.jsonl").string());
   if (std::filesystem::exists(dir / kJournal)) {
     bool dropped = false;
-    for (auto& r : sim::readTrialsJournal((dir / kJournal).string(), dropped))
+    for (auto& r : sim::experiment::readTrialsJournal((dir / kJournal).string(), dropped))
       all.push_back(std::move(r));
     if (dropped) out << "ignored the last journal line, cut short when the run was stopped\n";
   }
-  std::map<std::pair<std::string, int>, sim::TrialRecord> unique;
+  std::map<std::pair<std::string, int>, sim::experiment::TrialRecord> unique;
   std::set<std::string> names;
   for (const auto& c : study.conditions) names.insert(c.name);
   for (auto& r : all) {
     if (names.count(r.condition) == 0 || r.trial < 0 || r.trial >= study.trials ||
-        !sim::shardOwns(r.trial, shard, shards) ||
-        r.seed != sim::trialSeed(study.seed, r.condition, r.trial)) {
+        !sim::experiment::shardOwns(r.trial, shard, shards) ||
+        r.seed != sim::experiment::trialSeed(study.seed, r.condition, r.trial)) {
       throw std::runtime_error((dir / "trials.jsonl").string() + ": trial " + r.condition + " #" +
                                std::to_string(r.trial) +
                                " does not belong to this study (was the study file changed?)");
     }
     unique[{r.condition, r.trial}] = std::move(r);  // the journal repeats what trials.jsonl has
   }
-  std::vector<sim::TrialRecord> records;
+  std::vector<sim::experiment::TrialRecord> records;
   for (auto& [key, r] : unique) records.push_back(std::move(r));
   std::vector<std::string> order;
   for (const auto& c : study.conditions) order.push_back(c.name);
-  return sim::mergeTrials({records}, order);
+  return sim::experiment::mergeTrials({records}, order);
 }
 
 }  // namespace
@@ -252,21 +256,21 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
   }
   int shard = 0, shards = 1;
   try {
-    std::tie(shard, shards) = sim::parseShard(asked.shard);
+    std::tie(shard, shards) = sim::experiment::parseShard(asked.shard);
   } catch (const std::invalid_argument& e) {
     errors << "corridor-sim: " << e.what() << '\n';
     return 2;
   }
-  sim::StudySpec study;
+  sim::spec::StudySpec study;
   try {
-    study = sim::loadStudySpec(asked.study_file);
-  } catch (const sim::SpecError& e) {
+    study = sim::spec::loadStudySpec(asked.study_file);
+  } catch (const sim::spec::SpecError& e) {
     errors << e.what() << '\n';
     return 2;
   }
   if (asked.trials > 0) study.trials = asked.trials;
   const std::filesystem::path dir(asked.out_dir);
-  std::vector<sim::TrialRecord> previous;
+  std::vector<sim::experiment::TrialRecord> previous;
   if (resuming) {
     try {
       previous = finishedTrials(dir, study, shard, shards, out);
@@ -297,7 +301,8 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
   for (const auto& r : previous) done.insert({r.condition, r.trial});
 
   int total = 0;
-  for (int i = 0; i < study.trials; ++i) total += sim::shardOwns(i, shard, shards) ? 1 : 0;
+  for (int i = 0; i < study.trials; ++i)
+    total += sim::experiment::shardOwns(i, shard, shards) ? 1 : 0;
   total *= static_cast<int>(study.conditions.size());
   total -= static_cast<int>(previous.size());
   if (resuming)
@@ -309,10 +314,10 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
   timing["threads"] = threads;
   timing["resumed"] = resuming;
   nlohmann::ordered_json per_trial = nlohmann::ordered_json::array();
-  std::vector<sim::TrialRecord> fresh;
+  std::vector<sim::experiment::TrialRecord> fresh;
   try {
     // study.json first, so that a run killed at any moment can be resumed.
-    sim::writeFileAtomically((dir / "study.json").string(), metaJson(meta));
+    sim::experiment::writeFileAtomically((dir / "study.json").string(), metaJson(meta));
     std::ofstream journal(dir / kJournal,
                           resuming ? std::ios::binary | std::ios::app : std::ios::binary);
     if (!journal) throw std::runtime_error((dir / kJournal).string() + ": cannot write");
@@ -321,7 +326,7 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
     const auto elapsed_s = [&] {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     };
-    sim::StudyRunOptions run;
+    sim::experiment::StudyRunOptions run;
     run.threads = threads;
     run.shard = shard;
     run.shards = shards;
@@ -329,8 +334,8 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
       return done.count({condition, index}) != 0;
     };
     run.stop = &g_stop_requested;
-    run.progress = [&](const sim::TrialRecord& r, double seconds) {
-      sim::appendTrialLine(journal, r);
+    run.progress = [&](const sim::experiment::TrialRecord& r, double seconds) {
+      sim::experiment::appendTrialLine(journal, r);
       progress.trialDone(r, elapsed_s());
       per_trial.push_back({{"condition", r.condition},
                            {"trial", r.trial},
@@ -339,7 +344,7 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
     };
     {
       const StopOnSignal stop_on_signal;
-      fresh = sim::runStudy(study, run);
+      fresh = sim::experiment::runStudy(study, run);
     }
     progress.finish();
     timing["total_wall_s"] = elapsed_s();
@@ -350,7 +355,7 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
   timing["trials"] = per_trial;
 
   std::vector<std::string> order(meta.conditions);
-  const auto records = sim::mergeTrials({previous, fresh}, order);
+  const auto records = sim::experiment::mergeTrials({previous, fresh}, order);
   // One top view per condition, linked from the report.
   std::vector<std::string> report_extra;
   std::vector<std::string> pictures;
@@ -362,7 +367,7 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
     pictures.clear();
   }
   writeResults(dir, meta, records, report_extra);
-  sim::writeFileAtomically((dir / "timing.json").string(), timing.dump(2) + "\n");
+  sim::experiment::writeFileAtomically((dir / "timing.json").string(), timing.dump(2) + "\n");
   std::filesystem::remove(dir / kJournal);  // trials.jsonl now holds every finished trial
   int successes = 0;
   for (const auto& r : records) successes += r.outcome == "success" ? 1 : 0;
@@ -384,7 +389,7 @@ int runMergeCommand(const std::vector<std::string>& shard_dirs, const std::strin
                     bool overwrite, std::ostream& out, std::ostream& errors) {
   try {
     StudyMeta meta;
-    std::vector<std::vector<sim::TrialRecord>> shards;
+    std::vector<std::vector<sim::experiment::TrialRecord>> shards;
     for (std::size_t i = 0; i < shard_dirs.size(); ++i) {
       const std::filesystem::path dir(shard_dirs[i]);
       const StudyMeta m = readMeta((dir / "study.json").string());
@@ -401,9 +406,9 @@ int runMergeCommand(const std::vector<std::string>& shard_dirs, const std::strin
                << arithmeticClassOf(meta.build) << "; their trials are not of one study\n";
         return 2;
       }
-      shards.push_back(sim::readTrialsJsonl((dir / "trials.jsonl").string()));
+      shards.push_back(sim::experiment::readTrialsJsonl((dir / "trials.jsonl").string()));
     }
-    const auto merged = sim::mergeTrials(shards, meta.conditions);
+    const auto merged = sim::experiment::mergeTrials(shards, meta.conditions);
     if (!makeResultFolder(out_dir, overwrite, errors)) return 2;
     // The shards' top views each hold their own trials: draw them again over all of them, when
     // the study file is still where it was run from.
@@ -411,7 +416,7 @@ int runMergeCommand(const std::vector<std::string>& shard_dirs, const std::strin
     std::vector<std::string> pictures;
     if (!meta.study_file.empty()) {
       try {
-        sim::StudySpec study = sim::loadStudySpec(meta.study_file);
+        sim::spec::StudySpec study = sim::spec::loadStudySpec(meta.study_file);
         if (meta.trials > 0) study.trials = meta.trials;
         report_extra = drawTopViews(std::filesystem::path(out_dir), study, merged, pictures);
       } catch (const std::exception& e) {

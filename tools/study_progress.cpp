@@ -22,7 +22,7 @@ std::string shortDuration(double seconds) {
 StudyProgress::StudyProgress(int total, std::ostream& out, bool terminal)
     : total_(total), out_(out), terminal_(terminal) {}
 
-void StudyProgress::trialDone(const sim::TrialRecord& record, double elapsed_s) {
+void StudyProgress::trialDone(const sim::experiment::TrialRecord& record, double elapsed_s) {
   ++done_;
   if (record.outcome == "success") ++successes_;
   const double left_s = elapsed_s / done_ * (total_ - done_);

@@ -3,7 +3,7 @@
 #include <ostream>
 #include <string>
 
-#include "sim/trial_record.h"
+#include "sim/experiment/trial_record.h"
 
 namespace corridor::tools {
 
@@ -20,7 +20,7 @@ class StudyProgress {
   StudyProgress(int total, std::ostream& out, bool terminal);
 
   /// Reports that the trial `record` ended when the study had run for `elapsed_s` seconds.
-  void trialDone(const sim::TrialRecord& record, double elapsed_s);
+  void trialDone(const sim::experiment::TrialRecord& record, double elapsed_s);
 
   /// Ends the terminal's progress line, so that what follows starts on a line of its own.
   void finish();

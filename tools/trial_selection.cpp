@@ -1,9 +1,9 @@
 #include "tools/trial_selection.h"
 
-#include "sim/spec_error.h"
-#include "sim/spec_file.h"
-#include "sim/study.h"
-#include "sim/study_spec.h"
+#include "sim/experiment/study.h"
+#include "sim/spec/spec_error.h"
+#include "sim/spec/spec_file.h"
+#include "sim/spec/study_spec.h"
 
 namespace corridor::tools {
 
@@ -11,7 +11,7 @@ namespace {
 
 // The study's trial of `condition` whose derived seed is `seed`.
 std::optional<TrialSelection> selectStudyTrial(const std::string& command,
-                                               const sim::StudySpec& study,
+                                               const sim::spec::StudySpec& study,
                                                const std::string& condition,
                                                std::optional<std::uint64_t> seed,
                                                std::ostream& errors) {
@@ -21,7 +21,7 @@ std::optional<TrialSelection> selectStudyTrial(const std::string& command,
               "trials.jsonl)\n";
     return std::nullopt;
   }
-  const sim::StudyCondition* chosen = nullptr;
+  const sim::spec::StudyCondition* chosen = nullptr;
   for (const auto& c : study.conditions) chosen = c.name == condition ? &c : chosen;
   if (chosen == nullptr) {
     std::string names;
@@ -31,8 +31,9 @@ std::optional<TrialSelection> selectStudyTrial(const std::string& command,
     return std::nullopt;
   }
   for (int i = 0; i < study.trials; ++i) {
-    if (sim::trialSeed(study.seed, chosen->name, i) == *seed) {
-      return TrialSelection{sim::trialScenario(study, *chosen, i), *seed, chosen->name, i};
+    if (sim::experiment::trialSeed(study.seed, chosen->name, i) == *seed) {
+      return TrialSelection{sim::experiment::trialScenario(study, *chosen, i), *seed, chosen->name,
+                            i};
     }
   }
   errors << "corridor-sim: --seed: no trial of condition '" << chosen->name << "' has this seed\n";
@@ -45,13 +46,13 @@ std::optional<TrialSelection> selectTrial(const std::string& command, const std:
                                           const std::string& condition,
                                           std::optional<std::uint64_t> seed, std::ostream& errors) {
   try {
-    const sim::SpecKind kind = sim::validateSpecFile(file);
-    if (kind == sim::SpecKind::kStudy) {
-      return selectStudyTrial(command, sim::loadStudySpec(file), condition, seed, errors);
+    const sim::spec::SpecKind kind = sim::spec::validateSpecFile(file);
+    if (kind == sim::spec::SpecKind::kStudy) {
+      return selectStudyTrial(command, sim::spec::loadStudySpec(file), condition, seed, errors);
     }
-    if (kind != sim::SpecKind::kScenario) {
+    if (kind != sim::spec::SpecKind::kScenario) {
       errors << "corridor-sim: " << command << ": " << file
-             << ": expected a scenario or a study file, got a " << sim::specKindName(kind)
+             << ": expected a scenario or a study file, got a " << sim::spec::specKindName(kind)
              << " file\n";
       return std::nullopt;
     }
@@ -61,10 +62,10 @@ std::optional<TrialSelection> selectTrial(const std::string& command, const std:
       return std::nullopt;
     }
     TrialSelection selection;
-    selection.scenario = sim::loadScenarioSpec(file);
+    selection.scenario = sim::spec::loadScenarioSpec(file);
     selection.seed = seed.value_or(selection.scenario.seed);
     return selection;
-  } catch (const sim::SpecError& e) {
+  } catch (const sim::spec::SpecError& e) {
     errors << e.what() << '\n';
     return std::nullopt;
   }

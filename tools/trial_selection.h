@@ -5,7 +5,7 @@
 #include <ostream>
 #include <string>
 
-#include "sim/scenario_spec.h"
+#include "sim/spec/scenario_spec.h"
 
 namespace corridor::tools {
 
@@ -13,7 +13,7 @@ namespace corridor::tools {
 /// one of a study's, picked by --condition and the seed its trials.jsonl records, with the
 /// study's per-trial changes (world, TD_o, start) exactly as the study ran it.
 struct TrialSelection {
-  sim::ScenarioSpec scenario;
+  sim::spec::ScenarioSpec scenario;
   std::uint64_t seed = 0;
   std::string condition;  ///< empty for a scenario file
   int index = 0;          ///< the trial's index within its condition

@@ -1,7 +1,7 @@
 #include "tools/validate_command.h"
 
-#include "sim/spec_error.h"
-#include "sim/spec_file.h"
+#include "sim/spec/spec_error.h"
+#include "sim/spec/spec_file.h"
 
 namespace corridor::tools {
 
@@ -9,8 +9,8 @@ int runValidate(const std::vector<std::string>& files, std::ostream& errors) {
   int status = 0;
   for (const auto& file : files) {
     try {
-      (void)sim::validateSpecFile(file);
-    } catch (const sim::SpecError& e) {
+      (void)sim::spec::validateSpecFile(file);
+    } catch (const sim::spec::SpecError& e) {
       errors << e.what() << '\n';
       status = 2;
     }

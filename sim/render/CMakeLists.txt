@@ -20,5 +20,5 @@ add_library(corridor_render
 target_include_directories(corridor_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(corridor_render SYSTEM PRIVATE ${CORRIDOR_OSMESA_INCLUDE_DIR})
 target_link_libraries(corridor_render
-  PUBLIC corridor_sim
+  PUBLIC corridor_experiment corridor_sim
   PRIVATE PNG::PNG ${CORRIDOR_OSMESA_LIBRARY} corridor_warnings)

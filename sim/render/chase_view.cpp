@@ -33,7 +33,7 @@ void ChaseViewOptions::validate() const {
 }
 
 RgbImage renderChaseView(GlCanvas& canvas, const Scene& scene,
-                         const std::vector<TrajectorySample>& trail,
+                         const std::vector<experiment::TrajectorySample>& trail,
                          const ChaseViewOptions& options) {
   options.validate();
   if (!scene.robot) throw std::invalid_argument("renderChaseView: the scene has no robot");
@@ -53,10 +53,10 @@ RgbImage renderChaseView(GlCanvas& canvas, const Scene& scene,
 
   for (const SceneSolid& solid : scene.solids) {
     canvas.drawBox(solid.pose_world, solid.half_extents_m, solidColour(solid.kind),
-                   solid.kind == SolidKind::kFloor ? Shading::kFlat : Shading::kFaceLit);
+                   solid.kind == physics::SolidKind::kFloor ? Shading::kFlat : Shading::kFaceLit);
   }
   // A metre grid on the floor gives distance to the eye.
-  const WorldSpec& world = scene.world;
+  const spec::WorldSpec& world = scene.world;
   const double half_width = 0.5 * world.corridor.width_m;
   std::vector<Eigen::Vector3d> grid;
   for (double x = 0.0; x <= world.corridor.length_m + 1e-9; x += 1.0) {
@@ -83,8 +83,8 @@ RgbImage renderChaseView(GlCanvas& canvas, const Scene& scene,
   canvas.drawPolyline(path, palette::kSuccess, 3.0);
 
   // The robot: its chassis above the ground clearance, and the drive wheels at the track.
-  const RobotSpec& spec = scene.robot->spec;
-  const ChassisSpec& chassis = spec.chassis;
+  const spec::RobotSpec& spec = scene.robot->spec;
+  const spec::ChassisSpec& chassis = spec.chassis;
   const Eigen::Isometry3d chassis_pose =
       base * Eigen::Translation3d(chassis.center_forward_m, 0.0,
                                   chassis.ground_clearance_m + 0.5 * chassis.height_m);

@@ -3,10 +3,10 @@
 #include <string>
 #include <vector>
 
+#include "sim/experiment/trial_record.h"
 #include "sim/render/gl_canvas.h"
 #include "sim/render/rgb_image.h"
 #include "sim/render/scene.h"
-#include "sim/trial_record.h"
 
 namespace corridor::sim::render {
 
@@ -29,7 +29,7 @@ struct ChaseViewOptions {
 /// wheels, and `trail` (the trajectory so far) on the floor. Throws std::invalid_argument for bad
 /// options or a scene without a robot.
 [[nodiscard]] RgbImage renderChaseView(GlCanvas& canvas, const Scene& scene,
-                                       const std::vector<TrajectorySample>& trail,
+                                       const std::vector<experiment::TrajectorySample>& trail,
                                        const ChaseViewOptions& options);
 
 }  // namespace corridor::sim::render

@@ -2,19 +2,19 @@
 
 namespace corridor::sim::render {
 
-Rgb solidColour(SolidKind kind) {
+Rgb solidColour(physics::SolidKind kind) {
   switch (kind) {
-    case SolidKind::kFloor:
+    case physics::SolidKind::kFloor:
       return palette::kFloor;
-    case SolidKind::kWall:
+    case physics::SolidKind::kWall:
       return palette::kWall;
-    case SolidKind::kSkirting:
+    case physics::SolidKind::kSkirting:
       return palette::kSkirting;
-    case SolidKind::kBox:
+    case physics::SolidKind::kBox:
       return palette::kBox;
-    case SolidKind::kPillar:
+    case physics::SolidKind::kPillar:
       return palette::kPillar;
-    case SolidKind::kDoor:
+    case physics::SolidKind::kDoor:
       return palette::kDoor;
   }
   return palette::kWall;

@@ -2,7 +2,7 @@
 
 #include <string_view>
 
-#include "sim/corridor_solids.h"
+#include "sim/physics/corridor_solids.h"
 #include "sim/render/rgb_image.h"
 
 namespace corridor::sim::render {
@@ -35,7 +35,7 @@ inline constexpr Rgb kFailureMark{255, 255, 255};  ///< cross at a failure point
 }  // namespace palette
 
 /// The colour a kind of solid is drawn in.
-[[nodiscard]] Rgb solidColour(SolidKind kind);
+[[nodiscard]] Rgb solidColour(physics::SolidKind kind);
 
 /// The colour of a trajectory by its trial's outcome ("success", "collision", ...).
 [[nodiscard]] Rgb outcomeColour(std::string_view outcome);

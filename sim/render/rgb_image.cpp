@@ -9,7 +9,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "sim/trial_record_json.h"
+#include "sim/experiment/trial_record_json.h"
 
 namespace corridor::sim::render {
 
@@ -202,7 +202,7 @@ void RgbImage::writePng(const std::string& path) const {
   png_write_image(png, rows.data());
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  writeFileAtomically(path, buffer.bytes);
+  experiment::writeFileAtomically(path, buffer.bytes);
 }
 
 RgbImage readRgbPng(const std::string& path) {

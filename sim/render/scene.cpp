@@ -2,14 +2,14 @@
 
 #include <Eigen/Geometry>
 
-#include "sim/kinect_environment.h"
-#include "sim/trial.h"
+#include "sim/casting/kinect_environment.h"
+#include "sim/experiment/trial.h"
 
 namespace corridor::sim::render {
 
 namespace {
 
-SceneSolid sceneSolid(const Solid& solid) {
+SceneSolid sceneSolid(const physics::Solid& solid) {
   SceneSolid s;
   s.name = solid.name;
   s.kind = solid.kind;
@@ -37,17 +37,18 @@ std::vector<Eigen::Vector2d> clipHalfPlane(const std::vector<Eigen::Vector2d>& p
 
 }  // namespace
 
-Scene sceneOfWorld(const WorldSpec& world, const sensors::Lighting& lighting) {
+Scene sceneOfWorld(const spec::WorldSpec& world, const sensors::Lighting& lighting) {
   Scene scene;
   scene.world = world;
   scene.lighting = lighting;
-  for (const Solid& solid : buildCorridorSolids(world)) scene.solids.push_back(sceneSolid(solid));
+  for (const physics::Solid& solid : physics::buildCorridorSolids(world))
+    scene.solids.push_back(sceneSolid(solid));
   return scene;
 }
 
-Scene sceneOfTrial(const Trial& trial) {
+Scene sceneOfTrial(const experiment::Trial& trial) {
   Scene scene;
-  const World& world = trial.world();
+  const physics::World& world = trial.world();
   scene.world = world.spec();
   scene.lighting = trial.lighting();
   scene.reference_y_m = trial.referenceLineY();
@@ -63,14 +64,14 @@ Scene sceneOfTrial(const Trial& trial) {
   return scene;
 }
 
-std::vector<std::vector<Eigen::Vector2d>> sunlitFloorPatches(const WorldSpec& world,
+std::vector<std::vector<Eigen::Vector2d>> sunlitFloorPatches(const spec::WorldSpec& world,
                                                              const sensors::Lighting& lighting) {
   std::vector<std::vector<Eigen::Vector2d>> patches;
   if (!lighting.sun || lighting.sun_irradiance_w_m2 <= 0.0) return patches;
   const Eigen::Vector3d to_sun = lighting.sunDirection();
   if (to_sun.z() <= 1e-6) return patches;
   const double half_width = 0.5 * world.corridor.width_m;
-  for (const auto& opening : windowOpenings(world)) {
+  for (const auto& opening : casting::windowOpenings(world)) {
     if (to_sun.dot(opening.outward) <= 0.0) continue;
     // Each corner of the opening, followed back along the sun's rays down to the floor.
     const Eigen::Vector3d corners[4] = {opening.corner, opening.corner + opening.edge_a,

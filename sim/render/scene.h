@@ -7,20 +7,20 @@
 
 #include "nav/pose2.h"
 #include "sensors/lighting.h"
-#include "sim/corridor_solids.h"
-#include "sim/robot_spec.h"
-#include "sim/world_spec.h"
+#include "sim/physics/corridor_solids.h"
+#include "sim/spec/robot_spec.h"
+#include "sim/spec/world_spec.h"
 
-namespace corridor::sim {
+namespace corridor::sim::experiment {
 class Trial;
-}  // namespace corridor::sim
+}  // namespace corridor::sim::experiment
 
 namespace corridor::sim::render {
 
 /// One solid as it stands at the moment pictured (boxes move when pushed).
 struct SceneSolid {
   std::string name;
-  SolidKind kind = SolidKind::kWall;
+  physics::SolidKind kind = physics::SolidKind::kWall;
   Eigen::Isometry3d pose_world = Eigen::Isometry3d::Identity();
   Eigen::Vector3d half_extents_m = Eigen::Vector3d::Zero();
 };
@@ -28,13 +28,13 @@ struct SceneSolid {
 /// The robot as it stands at the moment pictured.
 struct SceneRobot {
   Eigen::Isometry3d pose_world_base = Eigen::Isometry3d::Identity();  ///< 3-D base frame
-  RobotSpec spec;                                                     ///< its size and wheels
+  spec::RobotSpec spec;                                               ///< its size and wheels
 };
 
 /// Everything a view draws of the world at one moment, copied out of a trial (or built from a
 /// spec) so that drawing needs neither Bullet nor a running trial.
 struct Scene {
-  WorldSpec world;                 ///< corridor size, windows, entrance and exit
+  spec::WorldSpec world;           ///< corridor size, windows, entrance and exit
   std::vector<SceneSolid> solids;  ///< floor, walls, skirting, boxes, ... (as buildCorridorSolids)
   sensors::Lighting lighting;      ///< for the sunlit floor patches
   std::optional<double> reference_y_m;  ///< the reference line (world y), if any
@@ -43,16 +43,16 @@ struct Scene {
 };
 
 /// The scene of a world spec at rest: its solids where the spec puts them, no robot.
-[[nodiscard]] Scene sceneOfWorld(const WorldSpec& world, const sensors::Lighting& lighting);
+[[nodiscard]] Scene sceneOfWorld(const spec::WorldSpec& world, const sensors::Lighting& lighting);
 
 /// The scene of a trial now: the solids at their current body poses, the robot, the trial's
 /// lighting and reference line.
-[[nodiscard]] Scene sceneOfTrial(const Trial& trial);
+[[nodiscard]] Scene sceneOfTrial(const experiment::Trial& trial);
 
 /// The sunlit patches of the corridor floor: each window's opening projected along the sun's
 /// rays onto the floor (z = 0) and clipped to the corridor, as convex polygons (world x, y).
 /// Empty without sun, with the sun below the horizon, or for windows facing away from it.
 [[nodiscard]] std::vector<std::vector<Eigen::Vector2d>> sunlitFloorPatches(
-    const WorldSpec& world, const sensors::Lighting& lighting);
+    const spec::WorldSpec& world, const sensors::Lighting& lighting);
 
 }  // namespace corridor::sim::render

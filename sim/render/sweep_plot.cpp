@@ -53,7 +53,7 @@ int round(double v) { return static_cast<int>(std::lround(v)); }
 
 }  // namespace
 
-std::vector<SweepPoint> sweepPoints(const std::vector<ConditionSummary>& summaries) {
+std::vector<SweepPoint> sweepPoints(const std::vector<experiment::ConditionSummary>& summaries) {
   std::vector<SweepPoint> points;
   for (const auto& s : summaries) {
     if (!s.sweep_value || s.trials == 0) continue;

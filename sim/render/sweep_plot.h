@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/experiment/study_report.h"
 #include "sim/render/rgb_image.h"
-#include "sim/study_report.h"
 
 namespace corridor::sim::render {
 
@@ -21,7 +21,8 @@ struct SweepPoint {
 
 /// The points of a sweep study's summaries: one per condition that has a sweep value and at least
 /// one trial (a shard may own none of a condition's trials), sorted by sweep value.
-[[nodiscard]] std::vector<SweepPoint> sweepPoints(const std::vector<ConditionSummary>& summaries);
+[[nodiscard]] std::vector<SweepPoint> sweepPoints(
+    const std::vector<experiment::ConditionSummary>& summaries);
 
 /// Where a sweep plot puts its data: the plot area in pixels and the data ranges it spans. Split
 /// out of the drawing so that tests can find a point's pixels.

@@ -20,7 +20,7 @@ constexpr double kReferenceZ = 0.003;
 // Room around the corridor, so that walls and what happens just outside show.
 constexpr double kMarginM = 0.6;
 
-std::vector<Eigen::Vector3d> footprintOutline(const FootprintSpec& f, double x, double y,
+std::vector<Eigen::Vector3d> footprintOutline(const spec::FootprintSpec& f, double x, double y,
                                               double yaw, double z) {
   const double c = std::cos(yaw);
   const double s = std::sin(yaw);
@@ -44,7 +44,7 @@ void drawCross(GlCanvas& canvas, double x, double y, double half_m, double px_pe
   canvas.drawSegments(ends, palette::kFailureMark, width, true);
 }
 
-double recessDepth(const WorldSpec& world) {
+double recessDepth(const spec::WorldSpec& world) {
   double depth = 0.0;
   for (const auto& d : world.door_recesses) depth = std::max(depth, d.depth_m);
   return depth;
@@ -52,7 +52,7 @@ double recessDepth(const WorldSpec& world) {
 
 }  // namespace
 
-TrajectoryOverlay overlayOf(const TrialRecord& record) {
+TrajectoryOverlay overlayOf(const experiment::TrialRecord& record) {
   return {record.trajectory, outcomeColour(record.outcome), record.outcome != "success"};
 }
 
@@ -70,7 +70,7 @@ void TopViewOptions::validate() const {
   }
 }
 
-TopViewFraming TopViewFraming::fit(const WorldSpec& world, int width_px, int height_px) {
+TopViewFraming TopViewFraming::fit(const spec::WorldSpec& world, int width_px, int height_px) {
   const double x_min = std::min({0.0, world.entrance_x_m}) - kMarginM;
   const double x_max = std::max({world.corridor.length_m, world.exit_x_m}) + kMarginM;
   const double half_y = 0.5 * world.corridor.width_m + world.corridor.wall_thickness_m +
@@ -89,7 +89,7 @@ RgbImage renderTopView(GlCanvas& canvas, const Scene& scene,
                        const std::vector<TrajectoryOverlay>& trajectories,
                        const TopViewOptions& options) {
   options.validate();
-  const WorldSpec& world = scene.world;
+  const spec::WorldSpec& world = scene.world;
   const TopViewFraming framing = TopViewFraming::fit(world, options.width_px, options.height_px);
   const double s = framing.px_per_m;
   canvas.begin(options.width_px, options.height_px, palette::kBackground);
@@ -101,7 +101,7 @@ RgbImage renderTopView(GlCanvas& canvas, const Scene& scene,
 
   // The floor first; the sun patches lie on it and solids standing on it cover them.
   for (const SceneSolid& solid : scene.solids) {
-    if (solid.kind == SolidKind::kFloor) {
+    if (solid.kind == physics::SolidKind::kFloor) {
       canvas.drawBox(solid.pose_world, solid.half_extents_m, palette::kFloor);
     }
   }
@@ -111,10 +111,10 @@ RgbImage renderTopView(GlCanvas& canvas, const Scene& scene,
     canvas.drawPolygon(corners, palette::kSunlit);
   }
   for (const SceneSolid& solid : scene.solids) {
-    if (solid.kind == SolidKind::kFloor) continue;
+    if (solid.kind == physics::SolidKind::kFloor) continue;
     canvas.drawBox(solid.pose_world, solid.half_extents_m, solidColour(solid.kind));
     // A 15 mm board is under a pixel at corridor scale: outline it so that it always shows.
-    if (solid.kind == SolidKind::kSkirting) {
+    if (solid.kind == physics::SolidKind::kSkirting) {
       const Eigen::Vector3d& h = solid.half_extents_m;
       std::vector<Eigen::Vector3d> outline;
       for (const auto& [sx, sy] : {std::pair{-1, -1}, std::pair{1, -1}, std::pair{1, 1},
@@ -128,7 +128,7 @@ RgbImage renderTopView(GlCanvas& canvas, const Scene& scene,
   const double half_width = 0.5 * world.corridor.width_m;
   const double wall_top = world.corridor.wall_height_m + 0.01;
   for (const auto& w : world.windows) {
-    const double sign = w.side == WallSide::kLeft ? 1.0 : -1.0;
+    const double sign = w.side == spec::WallSide::kLeft ? 1.0 : -1.0;
     const double inner = sign * half_width;
     const double outer = sign * (half_width + world.corridor.wall_thickness_m);
     const double x0 = w.center_x_m - 0.5 * w.width_m;
@@ -156,11 +156,11 @@ RgbImage renderTopView(GlCanvas& canvas, const Scene& scene,
     canvas.drawSegments(dashes, palette::kReference, std::max(1.5, 0.02 * s));
   }
 
-  std::optional<FootprintSpec> footprint = options.footprint;
+  std::optional<spec::FootprintSpec> footprint = options.footprint;
   if (!footprint && scene.robot) footprint = scene.robot->spec.footprint;
   const double trajectory_px = std::max(2.0, 0.03 * s);
   // A trial ended by a numerical error may have recorded a non-finite pose: draw the rest.
-  const auto finite = [](const TrajectorySample& p) {
+  const auto finite = [](const experiment::TrajectorySample& p) {
     return std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.yaw_rad);
   };
   for (const auto& t : trajectories) {

@@ -6,22 +6,22 @@
 #include <utility>
 #include <vector>
 
+#include "sim/experiment/trial_record.h"
 #include "sim/render/gl_canvas.h"
 #include "sim/render/rgb_image.h"
 #include "sim/render/scene.h"
-#include "sim/trial_record.h"
 
 namespace corridor::sim::render {
 
 /// A trajectory to draw over a top view.
 struct TrajectoryOverlay {
-  std::vector<TrajectorySample> samples;  ///< world frame, in time order
+  std::vector<experiment::TrajectorySample> samples;  ///< world frame, in time order
   Rgb colour;
   bool mark_end = false;  ///< put a cross at the last sample (where a failed trial ended)
 };
 
 /// The trajectory of a trial record, coloured by its outcome, its end marked when it failed.
-[[nodiscard]] TrajectoryOverlay overlayOf(const TrialRecord& record);
+[[nodiscard]] TrajectoryOverlay overlayOf(const experiment::TrialRecord& record);
 
 /// What a top view shows besides the world.
 struct TopViewOptions {
@@ -33,7 +33,7 @@ struct TopViewOptions {
   /// Footprint outlines along each trajectory this often (0: none).
   double footprint_period_s = 1.0;
   /// The footprint drawn along trajectories; default: the scene robot's, else none.
-  std::optional<FootprintSpec> footprint;
+  std::optional<spec::FootprintSpec> footprint;
   bool draw_robot = true;  ///< the scene's robot footprint where it stands, if it has one
 
   /// Throws std::invalid_argument naming the field and the bad value.
@@ -50,7 +50,8 @@ struct TopViewFraming {
   int height_px = 1;      ///< picture size
 
   /// The framing of `world` in a picture of the given size.
-  [[nodiscard]] static TopViewFraming fit(const WorldSpec& world, int width_px, int height_px);
+  [[nodiscard]] static TopViewFraming fit(const spec::WorldSpec& world, int width_px,
+                                          int height_px);
   /// Picture coordinates of a world point: pixel (i, j) spans [i, i+1) x [j, j+1).
   [[nodiscard]] Eigen::Vector2d toPixel(double x_m, double y_m) const {
     return {(x_m - left_m) * px_per_m, (top_m - y_m) * px_per_m};

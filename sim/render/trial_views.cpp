@@ -19,20 +19,20 @@ std::string fixed(double value, int decimals) {
   return buffer;
 }
 
-std::string outcomeSoFar(const Trial& trial) {
-  const TrialRecord& r = trial.record();
+std::string outcomeSoFar(const experiment::Trial& trial) {
+  const experiment::TrialRecord& r = trial.record();
   if (!trial.finished()) return "running";
   return r.outcome + (r.collision_body.empty() ? "" : " with " + r.collision_body);
 }
 
-std::string trialLabel(const Trial& trial) {
+std::string trialLabel(const experiment::Trial& trial) {
   return trial.record().world + ", seed " + std::to_string(trial.record().seed) + ", t " +
          fixed(trial.time(), 2) + " s";
 }
 
 }  // namespace
 
-RgbImage trialTopView(GlCanvas& canvas, const Trial& trial, TopViewOptions options) {
+RgbImage trialTopView(GlCanvas& canvas, const experiment::Trial& trial, TopViewOptions options) {
   const Scene scene = sceneOfTrial(trial);
   TrajectoryOverlay overlay = overlayOf(trial.record());
   // The 10 Hz record stops up to 0.1 s short of now: end the line where the robot stands.
@@ -46,12 +46,14 @@ RgbImage trialTopView(GlCanvas& canvas, const Trial& trial, TopViewOptions optio
   return renderTopView(canvas, scene, {overlay}, options);
 }
 
-RgbImage trialChaseView(GlCanvas& canvas, const Trial& trial, ChaseViewOptions options) {
+RgbImage trialChaseView(GlCanvas& canvas, const experiment::Trial& trial,
+                        ChaseViewOptions options) {
   if (options.title.empty()) options.title = trialLabel(trial) + ": " + outcomeSoFar(trial);
   return renderChaseView(canvas, sceneOfTrial(trial), trial.record().trajectory, options);
 }
 
-RgbImage trialFramePanel(GlCanvas& canvas, const Trial& trial, FramePanelOptions options) {
+RgbImage trialFramePanel(GlCanvas& canvas, const experiment::Trial& trial,
+                         FramePanelOptions options) {
   if (options.title.empty()) {
     options.title = trialLabel(trial) + ", frame at " + fixed(trial.lastFrame().stamp_s, 2) + " s";
   }
@@ -62,8 +64,10 @@ RgbImage trialFramePanel(GlCanvas& canvas, const Trial& trial, FramePanelOptions
       options);
 }
 
-RgbImage conditionTopView(GlCanvas& canvas, const StudySpec& study, const StudyCondition& condition,
-                          const std::vector<TrialRecord>& records, TopViewOptions options) {
+RgbImage conditionTopView(GlCanvas& canvas, const spec::StudySpec& study,
+                          const spec::StudyCondition& condition,
+                          const std::vector<experiment::TrialRecord>& records,
+                          TopViewOptions options) {
   options.validate();
   // One band per world the condition's trials ran in, in the study's order: a trajectory is
   // only meaningful over its own corridor. Trial i runs in world i % worlds (trialScenario).
@@ -72,14 +76,15 @@ RgbImage conditionTopView(GlCanvas& canvas, const StudySpec& study, const StudyC
   RgbImage image(options.width_px, options.height_px, palette::kBackground);
   for (int band = 0; band < bands; ++band) {
     // Constructing a trial draws its randomised start, boxes and sun without running it.
-    const Trial first(trialScenario(study, condition, band),
-                      trialSeed(study.seed, condition.name, band), condition.name, band);
+    const experiment::Trial first(experiment::trialScenario(study, condition, band),
+                                  experiment::trialSeed(study.seed, condition.name, band),
+                                  condition.name, band);
     Scene scene = sceneOfTrial(first);
     scene.robot.reset();
     std::vector<TrajectoryOverlay> overlays;
     std::map<std::string, int> outcomes;
     int trials = 0;
-    for (const TrialRecord& r : records) {
+    for (const experiment::TrialRecord& r : records) {
       if (r.condition != condition.name || r.trial < 0 ||
           static_cast<std::size_t>(r.trial) % world_count != static_cast<std::size_t>(band)) {
         continue;

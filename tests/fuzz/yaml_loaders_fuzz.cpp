@@ -11,13 +11,13 @@
 #include <cstdlib>
 #include <string>
 
-#include "sim/lighting_spec.h"
-#include "sim/robot_spec.h"
-#include "sim/scenario_spec.h"
-#include "sim/spec_error.h"
-#include "sim/spec_file.h"
-#include "sim/study_spec.h"
-#include "sim/world_spec.h"
+#include "sim/spec/lighting_spec.h"
+#include "sim/spec/robot_spec.h"
+#include "sim/spec/scenario_spec.h"
+#include "sim/spec/spec_error.h"
+#include "sim/spec/spec_file.h"
+#include "sim/spec/study_spec.h"
+#include "sim/spec/world_spec.h"
 
 namespace {
 
@@ -28,7 +28,7 @@ template <typename Load>
 void load(const char* loader, Load&& load_text) {
   try {
     (void)load_text();
-  } catch (const corridor::sim::SpecError& e) {
+  } catch (const corridor::sim::spec::SpecError& e) {
     const std::string message = e.what();
     if (message.find_first_of("\n\r") != std::string::npos || e.where().line < 1 ||
         e.where().column < 1) {
@@ -45,11 +45,11 @@ void load(const char* loader, Load&& load_text) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace corridor::sim;
   const std::string text(reinterpret_cast<const char*>(data), size);
-  load("parseWorldSpec", [&] { return parseWorldSpec(text, kFileName); });
-  load("parseRobotSpec", [&] { return parseRobotSpec(text, kFileName); });
-  load("parseLighting", [&] { return parseLighting(text, kFileName); });
-  load("parseScenarioSpec", [&] { return parseScenarioSpec(text, kFileName); });
-  load("parseStudySpec", [&] { return parseStudySpec(text, kFileName); });
-  load("validateSpecText", [&] { return validateSpecText(text, kFileName); });
+  load("parseWorldSpec", [&] { return spec::parseWorldSpec(text, kFileName); });
+  load("parseRobotSpec", [&] { return spec::parseRobotSpec(text, kFileName); });
+  load("parseLighting", [&] { return spec::parseLighting(text, kFileName); });
+  load("parseScenarioSpec", [&] { return spec::parseScenarioSpec(text, kFileName); });
+  load("parseStudySpec", [&] { return spec::parseStudySpec(text, kFileName); });
+  load("validateSpecText", [&] { return spec::validateSpecText(text, kFileName); });
   return 0;
 }

@@ -11,10 +11,10 @@
 #include <sstream>
 #include <string>
 
-#include "sim/depth_export.h"
+#include "sim/experiment/trial.h"
+#include "sim/io/depth_export.h"
 #include "sim/render/rgb_image.h"
-#include "sim/scenario_spec.h"
-#include "sim/trial.h"
+#include "sim/spec/scenario_spec.h"
 #include "tests/tools/cli_runner.h"
 
 namespace {
@@ -118,11 +118,11 @@ TEST_F(SnapshotCli, FramesWritesTheFrameOfThatMoment) {
     EXPECT_TRUE(fs::exists(dir_ / "frames" / file)) << file;
   }
   // The same trial, replayed here: trials are deterministic, so the files must match it.
-  const auto scenario = corridor::sim::loadScenarioSpec(kScenario);
-  corridor::sim::Trial trial(scenario, scenario.seed);
+  const auto scenario = corridor::sim::spec::loadScenarioSpec(kScenario);
+  corridor::sim::experiment::Trial trial(scenario, scenario.seed);
   trial.runUntil(0.4);
   const auto& frame = trial.lastFrame();
-  const auto depth = corridor::sim::readDepthPng(path("frames/depth.png"), frame.intrinsics);
+  const auto depth = corridor::sim::io::readDepthPng(path("frames/depth.png"), frame.intrinsics);
   ASSERT_EQ(depth.depth_m.size(), frame.depth_m.size());
   for (std::size_t i = 0; i < depth.depth_m.size(); ++i) {
     if (std::isfinite(frame.depth_m[i])) {

@@ -7,8 +7,8 @@
 namespace corridor::tools {
 namespace {
 
-sim::TrialRecord record(const std::string& outcome, int trial) {
-  sim::TrialRecord r;
+sim::experiment::TrialRecord record(const std::string& outcome, int trial) {
+  sim::experiment::TrialRecord r;
   r.condition = "night";
   r.trial = trial;
   r.world = "paper_corridor";

@@ -5,11 +5,11 @@
 #include <string>
 
 #include "sensors/kinect.h"
-#include "sim/bullet_ray_caster.h"
-#include "sim/embree_ray_caster.h"
-#include "sim/kinect_environment.h"
-#include "sim/robot_spec.h"
-#include "sim/world.h"
+#include "sim/casting/bullet_ray_caster.h"
+#include "sim/casting/embree_ray_caster.h"
+#include "sim/casting/kinect_environment.h"
+#include "sim/physics/world.h"
+#include "sim/spec/robot_spec.h"
 
 namespace {
 
@@ -21,13 +21,13 @@ void BM_KinectFrame(benchmark::State& state, Caster which,
                     corridor::sensors::KinectResolution resolution, int threads, bool faults,
                     const char* lighting = "daylight") {
   using namespace corridor;
-  sim::World world(sim::loadWorldSpec(kSourceDir + "/worlds/paper_corridor.yaml"));
-  const auto robot = sim::loadRobotSpec(kSourceDir + "/worlds/robots/pioneer2at.yaml");
+  sim::physics::World world(sim::spec::loadWorldSpec(kSourceDir + "/worlds/paper_corridor.yaml"));
+  const auto robot = sim::spec::loadRobotSpec(kSourceDir + "/worlds/robots/pioneer2at.yaml");
   std::unique_ptr<sensors::RayCaster> caster;
   if (which == Caster::kEmbree) {
-    caster = std::make_unique<sim::EmbreeRayCaster>(world);
+    caster = std::make_unique<sim::casting::EmbreeRayCaster>(world);
   } else {
-    caster = std::make_unique<sim::BulletRayCaster>(world);
+    caster = std::make_unique<sim::casting::BulletRayCaster>(world);
   }
   sensors::KinectParams params;
   params.resolution = resolution;
@@ -35,8 +35,8 @@ void BM_KinectFrame(benchmark::State& state, Caster which,
   if (!faults)
     params.faults = sensors::KinectFaults{false, false, false, false, false, false, false, false};
   sensors::Kinect kinect(params, robot.kinect, 1);
-  kinect.setEnvironment(sim::makeKinectEnvironment(
-      world, sim::loadLighting(kSourceDir + "/scenarios/lighting/" + lighting + ".yaml")));
+  kinect.setEnvironment(sim::casting::makeKinectEnvironment(
+      world, sim::spec::loadLighting(kSourceDir + "/scenarios/lighting/" + lighting + ".yaml")));
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.translation() = Eigen::Vector3d(3.5, -0.6, 0.0);
   nav::DepthFrame frame;

@@ -3,20 +3,22 @@
 
 #include <string>
 
-#include "sim/pioneer.h"
-#include "sim/robot_spec.h"
-#include "sim/world.h"
-#include "sim/world_spec.h"
+#include "sim/physics/pioneer.h"
+#include "sim/physics/world.h"
+#include "sim/spec/robot_spec.h"
+#include "sim/spec/world_spec.h"
 
 namespace {
 
 const std::string kSourceDir = CORRIDOR_SOURCE_DIR;
 
 void BM_PhysicsStep(benchmark::State& state, const char* robot_file) {
-  const auto world_spec = corridor::sim::loadWorldSpec(kSourceDir + "/worlds/paper_corridor.yaml");
-  const auto robot_spec = corridor::sim::loadRobotSpec(kSourceDir + "/worlds/robots/" + robot_file);
-  corridor::sim::World world(world_spec);
-  corridor::sim::Pioneer robot(world, robot_spec, {5.0, 0.0, 0.0});
+  const auto world_spec =
+      corridor::sim::spec::loadWorldSpec(kSourceDir + "/worlds/paper_corridor.yaml");
+  const auto robot_spec =
+      corridor::sim::spec::loadRobotSpec(kSourceDir + "/worlds/robots/" + robot_file);
+  corridor::sim::physics::World world(world_spec);
+  corridor::sim::physics::Pioneer robot(world, robot_spec, {5.0, 0.0, 0.0});
   // A tight circle in the corridor middle: the robot keeps driving without meeting a wall.
   robot.command({0.3, 1.0});
   for (auto _ : state) {

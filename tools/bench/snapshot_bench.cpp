@@ -10,14 +10,14 @@
 #include "sim/render/gl_canvas.h"
 #include "sim/render/palette.h"
 #include "sim/render/top_view.h"
-#include "sim/scenario_spec.h"
-#include "sim/world_spec.h"
+#include "sim/spec/scenario_spec.h"
+#include "sim/spec/world_spec.h"
 
 namespace {
 
 const std::string kSourceDir = CORRIDOR_SOURCE_DIR;
 
-using corridor::sim::TrajectorySample;
+using corridor::sim::experiment::TrajectorySample;
 using corridor::sim::render::TrajectoryOverlay;
 
 // Thirty 60 s trajectories at 10 Hz weaving down the corridor, a few ending early in failure:
@@ -47,14 +47,14 @@ corridor::sim::render::TopViewOptions benchOptions() {
   options.width_px = 1280;
   options.height_px = 720;
   options.title = "BM_Snapshot/top720: 30 trajectories";
-  options.footprint = corridor::sim::FootprintSpec{};
+  options.footprint = corridor::sim::spec::FootprintSpec{};
   return options;
 }
 
 // The paper's corridor with its reference line, as both benchmarks draw it.
 corridor::sim::render::Scene benchScene() {
-  const corridor::sim::ScenarioSpec scenario =
-      corridor::sim::loadScenarioSpec(kSourceDir + "/scenarios/paper_trial.yaml");
+  const corridor::sim::spec::ScenarioSpec scenario =
+      corridor::sim::spec::loadScenarioSpec(kSourceDir + "/scenarios/paper_trial.yaml");
   corridor::sim::render::Scene scene =
       corridor::sim::render::sceneOfWorld(scenario.world, scenario.lighting);
   scene.reference_y_m = -0.65;

@@ -4,22 +4,22 @@
 
 #include <string>
 
-#include "sim/scenario_spec.h"
-#include "sim/trial.h"
+#include "sim/experiment/trial.h"
+#include "sim/spec/scenario_spec.h"
 
 namespace {
 
 const std::string kSourceDir = CORRIDOR_SOURCE_DIR;
 
 void BM_Trial(benchmark::State& state, corridor::sensors::KinectResolution resolution) {
-  corridor::sim::ScenarioSpec scenario =
-      corridor::sim::loadScenarioSpec(kSourceDir + "/scenarios/paper_trial.yaml");
+  corridor::sim::spec::ScenarioSpec scenario =
+      corridor::sim::spec::loadScenarioSpec(kSourceDir + "/scenarios/paper_trial.yaml");
   scenario.kinect.resolution = resolution;
   scenario.success.time_limit_s = 10.0;  // a trial's first 10 s at most: the cost is per second
   double simulated_s = 0.0;
   std::uint64_t seed = 1;
   for (auto _ : state) {
-    corridor::sim::Trial trial(scenario, seed++);
+    corridor::sim::experiment::Trial trial(scenario, seed++);
     simulated_s += trial.run().time_s;
   }
   state.counters["rtf"] = benchmark::Counter(simulated_s, benchmark::Counter::kIsRate);

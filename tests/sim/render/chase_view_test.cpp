@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "sim/render/palette.h"
-#include "sim/world_spec.h"
+#include "sim/spec/world_spec.h"
 
 namespace corridor::sim::render {
 namespace {
@@ -18,7 +18,7 @@ exit_x_m: 7.5
 )";
 
 Scene sceneWithRobot() {
-  Scene scene = sceneOfWorld(parseWorldSpec(kWorld, "small.yaml"), {});
+  Scene scene = sceneOfWorld(spec::parseWorldSpec(kWorld, "small.yaml"), {});
   SceneRobot robot;
   robot.pose_world_base.translation() = Eigen::Vector3d(3.0, 0.0, 0.0);
   scene.robot = robot;
@@ -49,7 +49,7 @@ TEST(ChaseView, ShowsTheRobotWhereTheCameraLooksAndTheFloorAhead) {
   const Eigen::Vector3d eye(3.0 - options.behind_m, 0.0, options.above_m);
   const Eigen::Vector3d target(3.0 + options.look_ahead_m, 0.0, 0.0);
   // The top of the chassis, just behind the Kinect bar: lit red.
-  const RobotSpec spec;
+  const spec::RobotSpec spec;
   const double top = spec.chassis.ground_clearance_m + spec.chassis.height_m;
   const Eigen::Vector2d body = project(options, eye, target, {3.0 - 0.12, 0.0, top});
   const Rgb c = image.pixel(static_cast<int>(body.x()), static_cast<int>(body.y()));

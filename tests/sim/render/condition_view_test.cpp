@@ -4,19 +4,19 @@
 #include <string>
 #include <vector>
 
+#include "sim/experiment/study.h"
 #include "sim/render/palette.h"
 #include "sim/render/top_view.h"
 #include "sim/render/trial_views.h"
-#include "sim/study.h"
 
 namespace corridor::sim::render {
 namespace {
 
 const std::string kSource = CORRIDOR_SOURCE_DIR;
 
-TrialRecord straightTrial(const std::string& condition, int index, double y_m,
-                          const std::string& outcome) {
-  TrialRecord r;
+experiment::TrialRecord straightTrial(const std::string& condition, int index, double y_m,
+                                      const std::string& outcome) {
+  experiment::TrialRecord r;
   r.condition = condition;
   r.trial = index;
   r.outcome = outcome;
@@ -26,10 +26,10 @@ TrialRecord straightTrial(const std::string& condition, int index, double y_m,
 
 // The paper's study spreads trials over three corridors: one band each, trial i in world i % 3.
 TEST(ConditionTopView, DrawsEachWorldsTrialsInItsOwnBand) {
-  const StudySpec study = loadStudySpec(kSource + "/scenarios/table1.yaml");
+  const spec::StudySpec study = spec::loadStudySpec(kSource + "/scenarios/table1.yaml");
   ASSERT_EQ(study.worlds.size(), 3u);
-  const StudyCondition& condition = study.conditions.front();
-  const std::vector<TrialRecord> records = {
+  const spec::StudyCondition& condition = study.conditions.front();
+  const std::vector<experiment::TrialRecord> records = {
       straightTrial(condition.name, 0, 0.3, "success"),
       straightTrial(condition.name, 1, -0.2, "collision"),
       straightTrial(condition.name, 2, 0.0, "timeout"),

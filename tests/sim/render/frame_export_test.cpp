@@ -11,12 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "sim/depth_export.h"
-#include "sim/navigator_record_json.h"
+#include "sim/experiment/trial.h"
+#include "sim/io/depth_export.h"
+#include "sim/io/navigator_record_json.h"
 #include "sim/render/frame_panel.h"
 #include "sim/render/trial_views.h"
-#include "sim/scenario_spec.h"
-#include "sim/trial.h"
+#include "sim/spec/scenario_spec.h"
 
 namespace corridor::sim::render {
 namespace {
@@ -27,18 +27,18 @@ class FrameExport : public ::testing::Test {
  protected:
   // One trial for the suite: half a second, about 15 frames, is enough to see both walls.
   static void SetUpTestSuite() {
-    ScenarioSpec scenario = loadScenarioSpec(kSource + "/scenarios/paper_trial.yaml");
-    trial_ = new Trial(scenario, scenario.seed);
+    spec::ScenarioSpec scenario = spec::loadScenarioSpec(kSource + "/scenarios/paper_trial.yaml");
+    trial_ = new experiment::Trial(scenario, scenario.seed);
     trial_->runUntil(0.5);
   }
   static void TearDownTestSuite() {
     delete trial_;
     trial_ = nullptr;
   }
-  static Trial* trial_;
+  static experiment::Trial* trial_;
 };
 
-Trial* FrameExport::trial_ = nullptr;
+experiment::Trial* FrameExport::trial_ = nullptr;
 
 int count(const RgbImage& image, Rgb colour, int u0, int u1) {
   int n = 0;
@@ -108,7 +108,7 @@ TEST_F(FrameExport, DepthPngReadsBackAsTheFramesMillimetres) {
   const std::string path = (std::filesystem::path(::testing::TempDir()) /
                             ("corridor_frame_depth_" + std::to_string(::getpid()) + ".png"))
                                .string();
-  writeDepthPng(frame, path);
+  io::writeDepthPng(frame, path);
   int width = 0;
   int height = 0;
   const std::vector<int> mm = readGrey16(path, width, height);
@@ -132,7 +132,7 @@ TEST_F(FrameExport, DepthPngReadsBackAsTheFramesMillimetres) {
 TEST_F(FrameExport, NavJsonParsesAndMatchesTheNavigatorsRecord) {
   const nav::NavigatorOutput& out = trial_->navigation();
   const nav::PerceptionResult& perception = trial_->navigator().perception().result();
-  const nlohmann::json j = nlohmann::json::parse(navigatorRecordJson(out, perception));
+  const nlohmann::json j = nlohmann::json::parse(io::navigatorRecordJson(out, perception));
   EXPECT_DOUBLE_EQ(j.at("stamp_s").get<double>(), out.stamp_s);
   EXPECT_EQ(j.at("status").get<std::string>(), std::string(nav::name(out.status)));
   EXPECT_EQ(j.at("floor").at("found").get<bool>(), perception.floor.found);
@@ -197,7 +197,7 @@ TEST(NavigatorRecordJson, WritesNonFiniteNumbersAsStrings) {
   out.command.linear_mps = std::nan("");
   nav::PerceptionResult perception;
   perception.height_m = -INFINITY;
-  const nlohmann::json j = nlohmann::json::parse(navigatorRecordJson(out, perception));
+  const nlohmann::json j = nlohmann::json::parse(io::navigatorRecordJson(out, perception));
   EXPECT_EQ(j.at("command").at("v_mps").get<std::string>(), "nan");
   EXPECT_EQ(j.at("floor").at("height_m").get<std::string>(), "-inf");
 }

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "sim/proportion_statistics.h"
+#include "sim/experiment/proportion_statistics.h"
 
 namespace corridor::sim::render {
 namespace {
@@ -17,12 +17,12 @@ constexpr Rgb kInterval{40, 110, 180};
 constexpr Rgb kWhite{255, 255, 255};
 
 SweepPoint point(double x, int successes, int trials) {
-  const ConfidenceInterval ci = wilsonInterval(successes, trials);
+  const experiment::ConfidenceInterval ci = experiment::wilsonInterval(successes, trials);
   return {x, static_cast<double>(successes) / trials, ci.low, ci.high, successes, trials};
 }
 
 TEST(SweepPlot, PointsAreTheSweptConditionsWithTrialsInSweepOrder) {
-  std::vector<ConditionSummary> s(4);
+  std::vector<experiment::ConditionSummary> s(4);
   s[0].name = "high";
   s[0].sweep_value = 40.0;
   s[0].trials = 10;

@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "sim/render/palette.h"
-#include "sim/world_spec.h"
+#include "sim/spec/world_spec.h"
 
 namespace corridor::sim::render {
 namespace {
@@ -29,7 +29,7 @@ constexpr int kHeight = 140;
 
 class TopViewTest : public ::testing::Test {
  protected:
-  TopViewTest() : world_(parseWorldSpec(kWorld, "small.yaml")) {}
+  TopViewTest() : world_(spec::parseWorldSpec(kWorld, "small.yaml")) {}
 
   [[nodiscard]] Rgb at(const RgbImage& image, double x_m, double y_m) const {
     const TopViewFraming f = TopViewFraming::fit(world_, image.width(), image.height());
@@ -45,7 +45,7 @@ class TopViewTest : public ::testing::Test {
   }
 
   GlCanvas canvas_;
-  WorldSpec world_;
+  spec::WorldSpec world_;
 };
 
 TEST_F(TopViewTest, DrawsTheWorldInItsColoursAtTheAskedSize) {

@@ -1,0 +1,54 @@
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/experiment/study_report.h"
+#include "sim/experiment/trial_record.h"
+#include "sim/spec/scenario_spec.h"
+#include "sim/spec/study_spec.h"
+
+namespace corridor::sim::experiment {
+
+/// The seed of trial `index` of `condition`: derived from the study seed alone, so any trial
+/// replays by itself.
+std::uint64_t trialSeed(std::uint64_t study_seed, const std::string& condition, int index);
+
+/// The scenario trial `index` of a condition runs: its world chosen from the study's worlds, with
+/// the start kept at the same distance from the followed wall and TD_o set to that corridor's
+/// width.
+spec::ScenarioSpec trialScenario(const spec::StudySpec& study,
+                                 const spec::StudyCondition& condition, int index);
+
+/// How runStudy runs: threads, the shard, trials to leave out (already done, when resuming), a
+/// stop flag (set from a signal handler) and a progress callback.
+struct StudyRunOptions {
+  int threads = 1;
+  int shard = 0;
+  int shards = 1;
+  /// Trials for which this returns true are not run (may be empty: run every trial).
+  std::function<bool(const std::string& condition, int index)> skip;
+  /// Once this is true no further trial starts; the ones running finish (may be null).
+  const std::atomic<bool>* stop = nullptr;
+  /// Called after each trial, one call at a time, with the record and the trial's wall time.
+  std::function<void(const TrialRecord&, double)> progress;
+};
+
+/// Runs the study's trials that `options` selects and returns the records of those that ran to
+/// their end, in canonical order (conditions as listed, then trial index): the same bytes for
+/// any thread count.
+std::vector<TrialRecord> runStudy(const spec::StudySpec& study, const StudyRunOptions& options);
+
+/// Runs the trials of the study that shard `shard` of `shards` owns (index % shards == shard) on
+/// `threads` threads and returns their records in canonical order (conditions as listed, then
+/// trial index): the same bytes for any thread count. `progress` (may be empty) is called after
+/// each trial from the thread that ran it, with the record and that trial's wall time.
+std::vector<TrialRecord> runStudy(
+    const spec::StudySpec& study, int threads, int shard, int shards,
+    const std::function<void(const TrialRecord&, double)>& progress = {});
+
+}  // namespace corridor::sim::experiment

@@ -1,0 +1,57 @@
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/experiment/proportion_statistics.h"
+#include "sim/experiment/trial_record.h"
+#include "sim/spec/study_spec.h"
+
+namespace corridor::sim::experiment {
+
+/// One condition of a study, summarised over its trials and set beside the paper's count.
+struct ConditionSummary {
+  std::string name;
+  int trials = 0;
+  int successes = 0;
+  double rate = 0.0;            ///< successes / trials; NaN for no trials
+  ConfidenceInterval wilson95;  ///< Wilson 95 % interval of the rate
+  spec::PaperCount paper;       ///< the paper's count, or none
+  double fisher_p =
+      0.0;  ///< two-sided Fisher exact p, simulated vs paper; NaN without a paper count
+  std::map<std::string, int> failures;  ///< failure reason (TrialRecord::outcome) -> count
+  double mean_time_s_success = 0.0;     ///< mean end time of the successful trials; NaN if none
+  double mean_dropout_fraction = 0.0;   ///< over all trials; NaN for no trials
+  double mean_min_clearance_m = 0.0;    ///< over all trials; NaN for no trials
+  std::optional<double> sweep_value;    ///< the condition's place on a sweep study's axis
+};
+
+/// Summarises `records` per condition, in `condition_order` (a condition with no records gets
+/// trials = 0), each with its value from `sweep_values` if it has one. Throws
+/// std::invalid_argument for a record whose condition is not in the order, a repeated name in
+/// the order, a paper count or sweep value for an unknown condition (a typo would otherwise
+/// silently drop the comparison), an invalid paper count, or a non-finite sweep value.
+[[nodiscard]] std::vector<ConditionSummary> summarise(
+    const std::vector<TrialRecord>& records, const std::vector<std::string>& condition_order,
+    const std::map<std::string, spec::PaperCount>& paper,
+    const std::map<std::string, double>& sweep_values = {});
+
+/// The summaries as CSV: a header, then one row per condition, columns condition, trials,
+/// successes, rate, wilson_low, wilson_high, paper_successes, paper_trials, fisher_p,
+/// mean_min_clearance_m, mean_dropout_fraction, sweep_value. Missing values (no paper count, no
+/// sweep value, NaN) are empty.
+[[nodiscard]] std::string summaryCsv(const std::vector<ConditionSummary>& summaries);
+
+/// The study report in Markdown: a title, the results table beside the paper's (condition, the
+/// sweep value when any condition has one, successes/trials, rate, Wilson 95 %, paper, paper
+/// rate, Fisher p), the failure reasons, then `extra_lines` verbatim (e.g. image links). The
+/// sweep column is headed `sweep_axis` (or "sweep value" when that is empty). Holds nothing that
+/// varies between equal runs.
+[[nodiscard]] std::string reportMarkdown(const std::string& study_name,
+                                         const std::vector<ConditionSummary>& summaries,
+                                         const std::vector<std::string>& extra_lines,
+                                         const std::string& sweep_axis = {});
+
+}  // namespace corridor::sim::experiment

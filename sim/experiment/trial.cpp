@@ -1,0 +1,256 @@
+#include "sim/experiment/trial.h"
+
+#include "sim/geometry/footprint_geometry.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "sensors/kinect.h"
+#include "sensors/pixel_random.h"
+#include "sim/casting/embree_ray_caster.h"
+#include "sim/casting/kinect_environment.h"
+#include "sim/physics/solid_mesh.h"
+
+namespace corridor::sim::experiment {
+
+namespace {
+
+constexpr double kTrajectoryPeriodS = 0.1;
+
+// Uniform draws that are a pure function of a stream key and a counter (the same on every
+// platform, unlike std::uniform_real_distribution).
+class Draws {
+ public:
+  explicit Draws(std::uint64_t key) : key_(key) {}
+  double uniform(double lo, double hi) {
+    const std::uint64_t bits = sensors::PixelRandom::mix(key_ + 0x9e3779b97f4a7c15ULL * ++counter_);
+    return lo + (hi - lo) * static_cast<double>(bits >> 11) * 0x1.0p-53;
+  }
+  double symmetric(double half_width) {
+    return half_width > 0.0 ? uniform(-half_width, half_width) : 0.0;
+  }
+
+ private:
+  std::uint64_t key_;
+  std::uint64_t counter_ = 0;
+};
+
+}  // namespace
+
+struct Trial::Sensing {
+  Sensing(const physics::World& world, const sensors::KinectParams& params,
+          const nav::CameraMount& mount, std::uint64_t seed, const sensors::Lighting& lighting)
+      : caster(world), kinect(params, mount, seed) {
+    kinect.setEnvironment(casting::makeKinectEnvironment(world, lighting));
+  }
+  casting::EmbreeRayCaster caster;
+  sensors::Kinect kinect;
+};
+
+Trial::Trial(const spec::ScenarioSpec& scenario, std::uint64_t trial_seed, std::string condition,
+             int index)
+    : scenario_(scenario), lighting_(scenario.lighting) {
+  // Draw what varies, in a fixed order, from the trial's own stream.
+  Draws draws(sensors::deriveStreamKey(trial_seed, "scenario"));
+  const spec::RandomisationSpec& r = scenario_.randomise;
+  spec::WorldSpec world_spec = scenario_.world;
+  const double half_free = 0.5 * world_spec.corridor.width_m - world_spec.skirting.thickness_m;
+  for (auto& box : world_spec.boxes) {
+    const double reach = 0.5 * std::hypot(box.size_m[0], box.size_m[1]);
+    box.x_m = std::clamp(box.x_m + draws.symmetric(r.box_jitter_m), reach,
+                         world_spec.corridor.length_m - reach);
+    const double y_limit = std::max(0.0, half_free - reach);
+    box.y_m = std::clamp(box.y_m + draws.symmetric(r.box_jitter_m), -y_limit, y_limit);
+  }
+  nav::Pose2 start = scenario_.start;
+  start.x_m += draws.symmetric(r.start_x_jitter_m);
+  start.y_m += draws.symmetric(r.start_y_jitter_m);
+  start.yaw_rad += draws.symmetric(r.heading_jitter_rad);
+  if (r.sun_azimuth)
+    lighting_.sun_azimuth_rad = draws.uniform(r.sun_azimuth_rad.min, r.sun_azimuth_rad.max);
+  if (r.sun_elevation)
+    lighting_.sun_elevation_rad = draws.uniform(r.sun_elevation_rad.min, r.sun_elevation_rad.max);
+
+  physics::PhysicsParams physics;
+  physics.dt_s = scenario_.physics_dt_s;
+  world_ = std::make_unique<physics::World>(world_spec, physics);
+  robot_ = std::make_unique<physics::Pioneer>(*world_, scenario_.robot, start);
+  sensing_ = std::make_unique<Sensing>(*world_, scenario_.kinect, scenario_.robot.kinect,
+                                       trial_seed, lighting_);
+  navigator_ = std::make_unique<nav::Navigator>(scenario_.navigation);
+
+  steps_per_frame_ = std::max(1L, std::lround(1.0 / (scenario_.kinect.rate_hz * physics.dt_s)));
+  steps_per_sample_ = std::max(1L, std::lround(kTrajectoryPeriodS / physics.dt_s));
+  const auto& fw = scenario_.navigation.follow_wall;
+  const double offset = fw.target_distance_m + fw.robot_half_width_m;
+  const double half_width = 0.5 * world_spec.corridor.width_m;
+  reference_y_m_ = fw.side == nav::WallSide::kRight ? -half_width + offset : half_width - offset;
+
+  record_.condition = std::move(condition);
+  record_.trial = index;
+  record_.seed = trial_seed;
+  record_.world = world_spec.name;
+  record_.min_clearance_m = std::numeric_limits<double>::infinity();
+  best_progress_x_m_ = start.x_m;
+  last_pose_ = robot_->groundTruthPose();
+  record_.trajectory.push_back({0.0, last_pose_.x_m, last_pose_.y_m, last_pose_.yaw_rad});
+}
+
+Trial::~Trial() = default;
+
+double Trial::time() const { return world_->time(); }
+
+void Trial::senseAndDecide() {
+  sensing_->kinect.capture(sensing_->caster, robot_->baseTransform(), frame_index_++, time(),
+                           frame_);
+  if (faults_.frame) faults_.frame(frame_, frame_index_ - 1);
+  nav::Pose2 odometry = robot_->odometry().pose();
+  if (faults_.odometry) faults_.odometry(odometry, time());
+  const nav::NavigatorOutput& out = navigator_->step(frame_, scenario_.robot.kinect, odometry);
+  robot_->command(out.command);
+  ++record_.frames;
+  dropout_sum_ += sensing_->kinect.lastStats().dropoutFraction();
+  switch (out.perception_status) {
+    case nav::PerceptionStatus::kNoFloor:
+    case nav::PerceptionStatus::kEmptyFrame:
+      ++record_.frames_no_floor;
+      break;
+    case nav::PerceptionStatus::kOneWall:
+      ++record_.frames_one_wall;
+      break;
+    case nav::PerceptionStatus::kNoWalls:
+      ++record_.frames_no_walls;
+      break;
+    case nav::PerceptionStatus::kOk:
+      break;
+  }
+  record_.min_clearance_m = std::min(record_.min_clearance_m, clearance());
+}
+
+double Trial::clearance() const {
+  const nav::Pose2 pose = robot_->groundTruthPose();
+  const auto& f = scenario_.robot.footprint;
+  const Eigen::Vector2d center =
+      Eigen::Vector2d(pose.x_m, pose.y_m) +
+      Eigen::Rotation2Dd(pose.yaw_rad) * Eigen::Vector2d(0.5 * (f.front_m - f.rear_m), 0.0);
+  const geometry::Polygon robot =
+      geometry::rectangle(center, pose.yaw_rad, 0.5 * (f.front_m + f.rear_m), 0.5 * f.width_m);
+  double nearest = std::numeric_limits<double>::infinity();
+  const auto& solids = world_->solids();
+  for (std::size_t id = 0; id < solids.size(); ++id) {
+    const physics::Solid& s = solids[id];
+    if (s.kind == physics::SolidKind::kFloor) continue;
+    const Eigen::Isometry3d pose3 = world_->bodyPose(static_cast<int>(id));
+    const double yaw = std::atan2(pose3.linear()(1, 0), pose3.linear()(0, 0));
+    const geometry::Polygon solid = geometry::rectangle(pose3.translation().head<2>(), yaw,
+                                                        s.half_extents_m.x(), s.half_extents_m.y());
+    nearest = std::min(nearest, geometry::polygonDistance(robot, solid));
+  }
+  return nearest;
+}
+
+void Trial::finish(const std::string& outcome, const std::string& body) {
+  finished_ = true;
+  record_.outcome = outcome;
+  record_.collision_body = body;
+  record_.time_s = time();
+  record_.mean_dropout_fraction = record_.frames > 0 ? dropout_sum_ / record_.frames : 0.0;
+  record_.rms_reference_error_m =
+      reference_samples_ > 0 ? std::sqrt(reference_error_sq_sum_ / reference_samples_) : 0.0;
+  if (!std::isfinite(record_.min_clearance_m)) record_.min_clearance_m = 0.0;
+  const nav::Pose2 pose = robot_->groundTruthPose();
+  if (record_.trajectory.empty() || record_.trajectory.back().t_s != time()) {
+    record_.trajectory.push_back({time(), pose.x_m, pose.y_m, pose.yaw_rad});
+  }
+}
+
+void Trial::judge() {
+  const nav::Pose2 pose = robot_->groundTruthPose();
+  const nav::Pose2& odometry = robot_->odometry().pose();
+  // Numbers first: nothing else can be judged on NaN.
+  if (!std::isfinite(pose.x_m) || !std::isfinite(pose.y_m) || !std::isfinite(pose.yaw_rad) ||
+      !std::isfinite(odometry.x_m) || !std::isfinite(odometry.y_m) ||
+      !std::isfinite(odometry.yaw_rad)) {
+    finish("numerical_error");
+    return;
+  }
+  record_.path_length_m += std::hypot(pose.x_m - last_pose_.x_m, pose.y_m - last_pose_.y_m);
+  last_pose_ = pose;
+  if (robot_->touchingObstacle()) {
+    std::string body;
+    for (auto it = robot_->contacts().rbegin(); it != robot_->contacts().rend(); ++it) {
+      if (it->other_body != "floor" && it->end_s >= time() - 1e-9) {
+        body = it->other_body;
+        break;
+      }
+    }
+    finish("collision", body);
+    return;
+  }
+  if (robot_->uprightness() < scenario_.success.tipped_uprightness) {
+    finish("tipped");
+    return;
+  }
+  // Success: every corner of the footprint past the exit line.
+  const auto& f = scenario_.robot.footprint;
+  const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
+  double rearmost = std::numeric_limits<double>::infinity();
+  for (const double along : {f.front_m, -f.rear_m}) {
+    for (const double across : {0.5 * f.width_m, -0.5 * f.width_m}) {
+      rearmost = std::min(rearmost, pose.x_m + c * along - s * across);
+    }
+  }
+  if (rearmost > world_->spec().exit_x_m) {
+    finish("success");
+    return;
+  }
+  if (pose.x_m > best_progress_x_m_ + scenario_.success.stuck_progress_m) {
+    best_progress_x_m_ = pose.x_m;
+    last_progress_s_ = time();
+  }
+  if (time() - last_progress_s_ > scenario_.success.stuck_time_s) {
+    finish("stuck");
+    return;
+  }
+  // Half a step of slack: the clock is a sum of steps and lands a hair short of round times.
+  if (time() >= scenario_.success.time_limit_s - 0.5 * world_->physics().dt_s) finish("timeout");
+}
+
+bool Trial::step() {
+  if (finished_) return false;
+  // 1. Sense and decide, at the Kinect's rate.
+  if (steps_ % steps_per_frame_ == 0) senseAndDecide();
+  // 2. Act: the firmware's profile drives the wheel motors through one physics step.
+  robot_->beforePhysicsStep();
+  world_->step();
+  robot_->afterPhysicsStep();
+  ++steps_;
+  // 3. Judge the new state.
+  judge();
+  // 4. Record, at 10 Hz.
+  if (!finished_ && steps_ % steps_per_sample_ == 0) {
+    const nav::Pose2 pose = robot_->groundTruthPose();
+    record_.trajectory.push_back({time(), pose.x_m, pose.y_m, pose.yaw_rad});
+    const double error = pose.y_m - reference_y_m_;
+    reference_error_sq_sum_ += error * error;
+    ++reference_samples_;
+  }
+  return !finished_;
+}
+
+const TrialRecord& Trial::run() {
+  while (step()) {
+  }
+  return record_;
+}
+
+bool Trial::runUntil(double t_s) {
+  // Half a step of slack: time() accumulates dt, and a picture "at 5 s" means that step.
+  const double half_step = 0.5 * world_->physics().dt_s;
+  while (!finished_ && time() + half_step < t_s) step();
+  return !finished_;
+}
+
+}  // namespace corridor::sim::experiment

@@ -1,0 +1,104 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "nav/depth_frame.h"
+#include "nav/navigator.h"
+#include "sim/experiment/trial_record.h"
+#include "sim/physics/pioneer.h"
+#include "sim/physics/world.h"
+#include "sim/spec/scenario_spec.h"
+
+namespace corridor::sim::experiment {
+
+/// Faults injected into a trial's loop, for robustness tests and studies of sensor failure.
+struct TrialFaults {
+  /// Edits each Kinect frame (its number given) before the navigator sees it.
+  std::function<void(nav::DepthFrame&, std::uint64_t)> frame;
+  /// Edits the odometry pose the navigator receives at simulated time t.
+  std::function<void(nav::Pose2&, double)> odometry;
+};
+
+/// One closed-loop traversal: the Bullet world, the Pioneer, the simulated Kinect and the
+/// navigation stack, stepped at the physics rate with a frame at the Kinect's rate, until the
+/// robot's body crosses the exit line or the trial fails (collision, timeout, stuck, tipped,
+/// numerical error). Everything random is drawn from the trial seed.
+class Trial {
+ public:
+  /// Sets up the trial: draws the randomised start, boxes and sun from `trial_seed`.
+  Trial(const spec::ScenarioSpec& scenario, std::uint64_t trial_seed, std::string condition = "",
+        int index = 0);
+  ~Trial();
+  Trial(const Trial&) = delete;
+  Trial& operator=(const Trial&) = delete;
+
+  /// Injects faults from the next frame on (replacing any given before).
+  void setFaults(TrialFaults faults) { faults_ = std::move(faults); }
+  /// Pushes the robot (see Pioneer::applyImpulse) before the next physics step.
+  void pushRobot(const Eigen::Vector3d& linear_ns, const Eigen::Vector3d& angular_nms) {
+    robot_->applyImpulse(linear_ns, angular_nms);
+  }
+
+  /// Advances one physics step (sensing and deciding first when a frame is due); returns false
+  /// once the trial has ended.
+  bool step();
+  /// Steps until the end and returns the record.
+  const TrialRecord& run();
+  /// Steps until simulated time reaches `t_s` or the trial ends, whichever is first (for
+  /// pictures of a given moment); returns false once the trial has ended.
+  bool runUntil(double t_s);
+
+  [[nodiscard]] bool finished() const { return finished_; }
+  /// The record so far (final once finished()).
+  [[nodiscard]] const TrialRecord& record() const { return record_; }
+  /// Simulated time.
+  [[nodiscard]] double time() const;
+  /// The world as this trial randomised it.
+  [[nodiscard]] const physics::World& world() const { return *world_; }
+  [[nodiscard]] const physics::Pioneer& robot() const { return *robot_; }
+  /// The navigator's output for the last frame.
+  [[nodiscard]] const nav::NavigatorOutput& navigation() const { return navigator_->output(); }
+  /// The navigation stack, for its parameters and its perception's last result (grids, lines,
+  /// points) beside navigation().
+  [[nodiscard]] const nav::Navigator& navigator() const { return *navigator_; }
+  /// The last depth frame the Kinect delivered.
+  [[nodiscard]] const nav::DepthFrame& lastFrame() const { return frame_; }
+  /// The lighting this trial drew.
+  [[nodiscard]] const sensors::Lighting& lighting() const { return lighting_; }
+  /// The y of the reference line the robot should track (world frame).
+  [[nodiscard]] double referenceLineY() const { return reference_y_m_; }
+
+ private:
+  void senseAndDecide();
+  void judge();
+  void finish(const std::string& outcome, const std::string& body = "");
+  [[nodiscard]] double clearance() const;
+
+  spec::ScenarioSpec scenario_;
+  sensors::Lighting lighting_;
+  std::unique_ptr<physics::World> world_;
+  std::unique_ptr<physics::Pioneer> robot_;
+  struct Sensing;
+  std::unique_ptr<Sensing> sensing_;
+  std::unique_ptr<nav::Navigator> navigator_;
+  nav::DepthFrame frame_;
+  TrialRecord record_;
+  long steps_ = 0;
+  long steps_per_frame_ = 8;
+  long steps_per_sample_ = 24;
+  std::uint64_t frame_index_ = 0;
+  bool finished_ = false;
+  double best_progress_x_m_ = 0.0;
+  double last_progress_s_ = 0.0;
+  double reference_y_m_ = 0.0;
+  double dropout_sum_ = 0.0;
+  double reference_error_sq_sum_ = 0.0;
+  int reference_samples_ = 0;
+  nav::Pose2 last_pose_;
+  TrialFaults faults_;
+};
+
+}  // namespace corridor::sim::experiment

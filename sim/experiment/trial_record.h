@@ -1,0 +1,41 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace corridor::sim::experiment {
+
+/// One sample of a trial's trajectory (ground truth, world frame), recorded at 10 Hz.
+struct TrajectorySample {
+  double t_s = 0.0;
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double yaw_rad = 0.0;
+};
+
+/// What one trial of a study produced: enough to replay it (its seed) and to judge it. Holds no
+/// wall-clock time, so equal seeds give equal records byte for byte.
+struct TrialRecord {
+  std::string condition;   ///< the study condition's name ("" for a single run)
+  int trial = 0;           ///< index within the condition
+  std::uint64_t seed = 0;  ///< the trial seed, derived from the study seed, condition and index
+  std::string world;       ///< the world's name
+  /// "success", or the failure reason: "collision", "timeout", "stuck", "tipped",
+  /// "numerical_error", "lost_walls".
+  std::string outcome;
+  std::string collision_body;  ///< for a collision: the body touched
+  double time_s = 0.0;         ///< when the trial ended
+  double path_length_m = 0.0;
+  double min_clearance_m =
+      0.0;  ///< smallest distance from the footprint to any wall, skirting or box
+  double rms_reference_error_m = 0.0;  ///< RMS lateral distance from the reference line
+  int frames = 0;
+  int frames_no_floor = 0;
+  int frames_one_wall = 0;
+  int frames_no_walls = 0;
+  double mean_dropout_fraction = 0.0;  ///< pixels without depth, averaged over frames
+  std::vector<TrajectorySample> trajectory;
+};
+
+}  // namespace corridor::sim::experiment

@@ -1,0 +1,9 @@
+# Plane and box geometry in plain double arithmetic: footprints on the floor, exact ray-box tests.
+add_library(corridor_geometry
+  exact_box.cpp
+  footprint_geometry.cpp
+)
+target_include_directories(corridor_geometry PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(corridor_geometry PUBLIC Eigen3::Eigen PRIVATE corridor_warnings)
+# The exact box tests decide every pixel: no FMA, so that every CPU gives the same bits.
+set_source_files_properties(exact_box.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

@@ -1,0 +1,152 @@
+#include <png.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+#include "sim/io/depth_export.h"
+
+namespace corridor::sim::io {
+
+namespace {
+
+double unitsPerMetre(DepthPngScale scale) {
+  return scale == DepthPngScale::kMillimetre ? 1000.0 : 5000.0;
+}
+
+struct FileCloser {
+  void operator()(std::FILE* f) const {
+    if (f != nullptr) std::fclose(f);
+  }
+};
+
+}  // namespace
+
+namespace {
+
+// Writes rows of 8- or 16-bit samples (big-endian for 16) as a PNG, beside the target then renamed.
+void writePng(const std::string& path, const std::vector<png_byte>& pixels, int w, int h,
+              int bit_depth, int color_type, int channels) {
+  const std::string partial = path + ".partial";
+  {
+    std::unique_ptr<std::FILE, FileCloser> file(std::fopen(partial.c_str(), "wb"));
+    if (!file) throw std::runtime_error(path + ": cannot write");
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
+    if (png == nullptr || info == nullptr) {
+      png_destroy_write_struct(&png, &info);
+      throw std::runtime_error(path + ": libpng could not start");
+    }
+    const std::size_t stride = static_cast<std::size_t>(w) * channels * (bit_depth / 8);
+    std::vector<png_bytep> row_pointers(static_cast<std::size_t>(h));
+    for (int v = 0; v < h; ++v) {
+      row_pointers[static_cast<std::size_t>(v)] =
+          const_cast<png_bytep>(pixels.data()) + static_cast<std::size_t>(v) * stride;
+    }
+    if (setjmp(png_jmpbuf(png))) {
+      png_destroy_write_struct(&png, &info);
+      std::filesystem::remove(partial);
+      throw std::runtime_error(path + ": libpng failed while writing");
+    }
+    png_init_io(png, file.get());
+    png_set_IHDR(png, info, static_cast<png_uint_32>(w), static_cast<png_uint_32>(h), bit_depth,
+                 color_type, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+                 PNG_FILTER_TYPE_DEFAULT);
+    png_write_info(png, info);
+    png_write_image(png, row_pointers.data());
+    png_write_end(png, nullptr);
+    png_destroy_write_struct(&png, &info);
+  }
+  std::filesystem::rename(partial, path);
+}
+
+void requireConsistent(const nav::DepthFrame& frame, const std::string& path) {
+  if (frame.depth_m.size() !=
+      static_cast<std::size_t>(frame.intrinsics.width) * frame.intrinsics.height) {
+    throw std::runtime_error(path + ": the frame's size does not match its intrinsics");
+  }
+}
+
+}  // namespace
+
+void writeDepthPng(const nav::DepthFrame& frame, const std::string& path, DepthPngScale scale) {
+  requireConsistent(frame, path);
+  std::vector<png_byte> samples(frame.depth_m.size() * 2);
+  const double units = unitsPerMetre(scale);
+  for (std::size_t i = 0; i < frame.depth_m.size(); ++i) {
+    const float z = frame.depth_m[i];
+    const double value = std::isfinite(z) && z > 0.0f ? std::round(z * units) : 0.0;
+    const auto sample = static_cast<std::uint16_t>(value > 65535.0 ? 0.0 : value);
+    samples[2 * i] = static_cast<png_byte>(sample >> 8);
+    samples[2 * i + 1] = static_cast<png_byte>(sample & 0xFF);
+  }
+  writePng(path, samples, frame.intrinsics.width, frame.intrinsics.height, 16, PNG_COLOR_TYPE_GRAY,
+           1);
+}
+
+void writeDepthPreviewPng(const nav::DepthFrame& frame, const std::string& path, double near_m,
+                          double far_m) {
+  requireConsistent(frame, path);
+  std::vector<png_byte> rgb(frame.depth_m.size() * 3, 0);
+  for (std::size_t i = 0; i < frame.depth_m.size(); ++i) {
+    const float z = frame.depth_m[i];
+    if (!std::isfinite(z)) continue;  // no depth: black
+    // Near is warm (yellow-red), far is cool (blue): a simple three-segment ramp.
+    const double t = std::clamp((z - near_m) / (far_m - near_m), 0.0, 1.0);
+    const double r = t < 0.5 ? 1.0 : 2.0 * (1.0 - t);
+    const double g = t < 0.5 ? 1.0 - 0.6 * t : 0.7 * (1.0 - t) + 0.2;
+    const double b = t < 0.5 ? 0.2 + 1.2 * t : 0.8 + 0.2 * t;
+    rgb[3 * i] = static_cast<png_byte>(std::lround(255.0 * std::clamp(r, 0.0, 1.0)));
+    rgb[3 * i + 1] = static_cast<png_byte>(std::lround(255.0 * std::clamp(g, 0.0, 1.0)));
+    rgb[3 * i + 2] = static_cast<png_byte>(std::lround(255.0 * std::clamp(b, 0.0, 1.0)));
+  }
+  writePng(path, rgb, frame.intrinsics.width, frame.intrinsics.height, 8, PNG_COLOR_TYPE_RGB, 3);
+}
+
+nav::DepthFrame readDepthPng(const std::string& path, const nav::CameraIntrinsics& intrinsics,
+                             DepthPngScale scale) {
+  std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
+  if (!file) throw std::runtime_error(path + ": cannot read");
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
+  if (png == nullptr || info == nullptr) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    throw std::runtime_error(path + ": libpng could not start");
+  }
+  nav::DepthFrame frame;
+  std::vector<png_byte> rows;
+  std::vector<png_bytep> row_pointers;
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    throw std::runtime_error(path + ": not a readable PNG");
+  }
+  png_init_io(png, file.get());
+  png_read_info(png, info);
+  const auto w = static_cast<int>(png_get_image_width(png, info));
+  const auto h = static_cast<int>(png_get_image_height(png, info));
+  if (png_get_bit_depth(png, info) != 16 || png_get_color_type(png, info) != PNG_COLOR_TYPE_GRAY ||
+      w != intrinsics.width || h != intrinsics.height) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    throw std::runtime_error(path + ": not a 16-bit grey depth image of the expected size");
+  }
+  rows.resize(static_cast<std::size_t>(w) * h * 2);
+  row_pointers.resize(static_cast<std::size_t>(h));
+  for (int v = 0; v < h; ++v)
+    row_pointers[static_cast<std::size_t>(v)] = rows.data() + static_cast<std::size_t>(v) * w * 2;
+  png_read_image(png, row_pointers.data());
+  png_destroy_read_struct(&png, &info, nullptr);
+  frame.reset(intrinsics, 0.0);
+  const double units = unitsPerMetre(scale);
+  for (std::size_t i = 0; i < frame.depth_m.size(); ++i) {
+    const unsigned sample = (static_cast<unsigned>(rows[2 * i]) << 8) | rows[2 * i + 1];
+    frame.depth_m[i] =
+        sample == 0 ? std::numeric_limits<float>::quiet_NaN() : static_cast<float>(sample / units);
+  }
+  return frame;
+}
+
+}  // namespace corridor::sim::io

@@ -1,0 +1,125 @@
+#include <algorithm>
+#include <filesystem>
+
+#include "sim/spec/lighting_spec.h"
+#include "sim/spec/spec_fragments.h"
+#include "sim/spec/study_spec.h"
+#include "sim/spec/yaml_reader.h"
+
+namespace corridor::sim::spec {
+
+namespace {
+
+using yaml::MapReader;
+using yaml::NodeRef;
+
+StudyCondition readCondition(const NodeRef& node, const ScenarioSpec& base) {
+  MapReader map(node);
+  StudyCondition c;
+  c.name = map.string("name");
+  if (c.name.empty() || c.name.find_first_of(" \t\n\"/,") != std::string::npos) {
+    map.required("name").fail(
+        "a condition name must be a non-empty word (no spaces, quotes, commas or slashes)");
+  }
+  c.scenario = base;
+  if (auto lighting = map.optional("lighting")) {
+    c.scenario.lighting = loadLighting(spec::namedFile(*lighting));
+    c.scenario.lighting_name = std::filesystem::path(lighting->asString()).stem().string();
+  }
+  if (auto overrides = map.optional("lighting_overrides")) {
+    spec::readLightingOverrides(*overrides, c.scenario.lighting);
+  }
+  if (auto sun = map.optional("sun_range")) {
+    MapReader s(*sun);
+    auto& r = c.scenario.randomise;
+    if (auto az = s.optional("azimuth_deg")) {
+      r.sun_azimuth = true;
+      r.sun_azimuth_rad = spec::readDegreeRange(*az, {-360.0, 360.0});
+    }
+    if (auto el = s.optional("elevation_deg")) {
+      r.sun_elevation = true;
+      r.sun_elevation_rad = spec::readDegreeRange(*el, {0.0, 90.0});
+    }
+    s.rejectUnknownKeys();
+  }
+  if (auto navigation = map.optional("navigation")) {
+    spec::readNavigationOverrides(*navigation, c.scenario);
+  }
+  if (auto sweep = map.optional("sweep_value")) c.sweep_value = sweep->asNumber();
+  if (auto paper = map.optional("paper")) {
+    MapReader p(*paper);
+    c.paper.trials = p.required("trials").asInteger(1, 1000000);
+    c.paper.successes = p.required("successes").asInteger(0, c.paper.trials);
+    p.rejectUnknownKeys();
+  }
+  map.rejectUnknownKeys();
+  return c;
+}
+
+StudySpec readStudy(const NodeRef& root) {
+  MapReader map(root);
+  if (!map.has("conditions") && map.has("world") && map.has("robot")) {
+    root.fail(
+        "this is a scenario file, not a study (a study names a 'scenario' and lists "
+        "'conditions'); run it with 'corridor-sim run'");
+  }
+  StudySpec s;
+  s.source_file = root.file();
+  s.name = map.string("name");
+  if (auto axis = map.optional("sweep_axis")) {
+    s.sweep_axis = axis->asString();
+    const bool printable = std::all_of(s.sweep_axis.begin(), s.sweep_axis.end(),
+                                       [](char ch) { return ch >= ' ' && ch <= '~'; });
+    if (s.sweep_axis.empty() || !printable) {
+      axis->fail(
+          "a sweep axis must be a non-empty label of printable ASCII (the plot's font has "
+          "no other letters)");
+    }
+  }
+  ScenarioSpec base = loadScenarioSpec(spec::namedFile(map.required("scenario")));
+  // The Kinect's settings for every condition, e.g. the same study at VGA.
+  if (auto kinect = map.optional("kinect")) spec::readKinectOverrides(*kinect, base.kinect);
+  s.trials = map.required("trials").asInteger(1, 1000000);
+  if (auto seed = map.optional("seed")) s.seed = seed->asSeed();
+  if (auto worlds = map.optional("worlds")) {
+    for (const NodeRef& w : worlds->elements())
+      s.worlds.push_back(loadWorldSpec(spec::namedFile(w)));
+  }
+  const NodeRef conditions = map.required("conditions");
+  for (const NodeRef& c : conditions.elements()) {
+    s.conditions.push_back(readCondition(c, base));
+    const StudyCondition& added = s.conditions.back();
+    for (std::size_t k = 0; k + 1 < s.conditions.size(); ++k) {
+      if (s.conditions[k].name == added.name) {
+        MapReader(c).required("name").fail("the condition '" + added.name + "' is listed twice");
+      }
+    }
+    // A sweep is all or nothing: a plot with some conditions missing would mislead.
+    if (!s.sweep_axis.empty() && !added.sweep_value) {
+      c.fail("the study has a sweep_axis, so every condition needs a sweep_value");
+    }
+    if (s.sweep_axis.empty() && added.sweep_value) {
+      MapReader(c).required("sweep_value").fail("a sweep_value needs the study's sweep_axis");
+    }
+    for (std::size_t k = 0; added.sweep_value && k + 1 < s.conditions.size(); ++k) {
+      if (s.conditions[k].sweep_value == added.sweep_value) {
+        MapReader(c)
+            .required("sweep_value")
+            .fail("condition '" + s.conditions[k].name + "' has the same sweep_value");
+      }
+    }
+  }
+  if (s.conditions.empty()) conditions.fail("a study needs at least one condition");
+  map.rejectUnknownKeys();
+  return s;
+}
+
+}  // namespace
+
+StudySpec loadStudySpec(const std::string& path) { return readStudy(NodeRef::loadFile(path)); }
+
+StudySpec parseStudySpec(const std::string& text, const std::string& file_name) {
+  return readStudy(NodeRef::loadString(text, file_name));
+}
+
+}  // namespace corridor::sim::spec

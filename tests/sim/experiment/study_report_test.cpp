@@ -1,0 +1,199 @@
+#include "sim/experiment/study_report.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace corridor::sim {
+namespace {
+
+experiment::TrialRecord trial(const std::string& condition, int index, const std::string& outcome,
+                              double time_s = 30.0, double clearance_m = 0.2,
+                              double dropout = 0.1) {
+  experiment::TrialRecord r;
+  r.condition = condition;
+  r.trial = index;
+  r.outcome = outcome;
+  r.time_s = time_s;
+  r.min_clearance_m = clearance_m;
+  r.mean_dropout_fraction = dropout;
+  return r;
+}
+
+// Table 1 of the paper, reproduced exactly: 27/30, 3/30, 28/30.
+std::vector<experiment::TrialRecord> tableOne() {
+  std::vector<experiment::TrialRecord> records;
+  for (int i = 0; i < 30; ++i) {
+    records.push_back(trial("daylight", i, i < 27 ? "success" : (i < 29 ? "collision" : "timeout"),
+                            20.0 + i, 0.1 + 0.01 * i, 0.05));
+  }
+  for (int i = 0; i < 30; ++i) {
+    records.push_back(
+        trial("direct_sunlight", i, i < 3 ? "success" : "lost_walls", 40.0, 0.3, 0.5));
+  }
+  for (int i = 0; i < 30; ++i) {
+    records.push_back(trial("night", i, i == 7 || i == 9 ? "stuck" : "success", 25.0, 0.2, 0.0));
+  }
+  return records;
+}
+
+const std::vector<std::string> kOrder = {"daylight", "direct_sunlight", "night"};
+const std::map<std::string, spec::PaperCount> kPaper = {
+    {"daylight", {27, 30}}, {"direct_sunlight", {3, 30}}, {"night", {28, 30}}};
+
+TEST(StudyReport, SummariseCountsRatesAndComparesWithThePaper) {
+  const auto s = experiment::summarise(tableOne(), kOrder, kPaper);
+  ASSERT_EQ(s.size(), 3u);
+  EXPECT_EQ(s[0].name, "daylight");
+  EXPECT_EQ(s[0].trials, 30);
+  EXPECT_EQ(s[0].successes, 27);
+  EXPECT_DOUBLE_EQ(s[0].rate, 0.9);
+  EXPECT_NEAR(s[0].wilson95.low, 0.743789174208159, 1e-12);
+  EXPECT_NEAR(s[0].wilson95.high, 0.965400111252666, 1e-12);
+  EXPECT_EQ(s[0].paper.successes, 27);
+  EXPECT_DOUBLE_EQ(s[0].fisher_p, 1.0);
+  EXPECT_EQ(s[0].failures, (std::map<std::string, int>{{"collision", 2}, {"timeout", 1}}));
+  // Successful trials are 0..26, ending at 20 + i s: mean 33 s.
+  EXPECT_DOUBLE_EQ(s[0].mean_time_s_success, 33.0);
+  // Clearance 0.1 + 0.01 i over i = 0..29: mean 0.245 m.
+  EXPECT_NEAR(s[0].mean_min_clearance_m, 0.245, 1e-12);
+  EXPECT_NEAR(s[0].mean_dropout_fraction, 0.05, 1e-12);
+
+  EXPECT_EQ(s[1].successes, 3);
+  EXPECT_EQ(s[1].failures, (std::map<std::string, int>{{"lost_walls", 27}}));
+  EXPECT_EQ(s[2].successes, 28);
+  EXPECT_EQ(s[2].failures, (std::map<std::string, int>{{"stuck", 2}}));
+}
+
+TEST(StudyReport, FisherComparesTheSimulationWithThePaper) {
+  // A simulated 3/30 in daylight against the paper's 27/30 (reference: exact rationals).
+  const auto s = experiment::summarise(tableOne(), kOrder, {{"daylight", {3, 30}}});
+  EXPECT_NEAR(s[0].fisher_p, 2.8197328023953485e-10, 1e-18);
+  EXPECT_TRUE(std::isnan(s[1].fisher_p));
+  EXPECT_EQ(s[1].paper.successes, -1);
+}
+
+TEST(StudyReport, ConditionWithoutTrialsHasNaNMeans) {
+  const auto s = experiment::summarise({}, {"empty"}, {});
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].trials, 0);
+  EXPECT_TRUE(std::isnan(s[0].rate));
+  EXPECT_TRUE(std::isnan(s[0].mean_time_s_success));
+  EXPECT_TRUE(std::isnan(s[0].mean_min_clearance_m));
+  EXPECT_EQ(s[0].wilson95.low, 0.0);
+  EXPECT_EQ(s[0].wilson95.high, 1.0);
+}
+
+TEST(StudyReport, SummariseRejectsWhatIsNotInTheStudy) {
+  EXPECT_THROW((void)experiment::summarise({trial("dusk", 0, "success")}, kOrder, {}),
+               std::invalid_argument);
+  EXPECT_THROW((void)experiment::summarise({}, {"a", "a"}, {}), std::invalid_argument);
+  EXPECT_THROW((void)experiment::summarise({}, kOrder, {{"daylite", {27, 30}}}),
+               std::invalid_argument);
+  EXPECT_THROW((void)experiment::summarise({}, kOrder, {{"daylight", {31, 30}}}),
+               std::invalid_argument);
+  try {
+    (void)experiment::summarise({trial("dusk", 4, "success")}, kOrder, {});
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("\"dusk\""), std::string::npos) << e.what();
+  }
+}
+
+TEST(StudyReport, CsvHasTheFixedColumnsAndOneRowPerCondition) {
+  const auto s =
+      experiment::summarise(tableOne(), kOrder, {{"daylight", {27, 30}}, {"night", {28, 30}}});
+  EXPECT_EQ(experiment::summaryCsv(s),
+            "condition,trials,successes,rate,wilson_low,wilson_high,paper_successes,paper_trials,"
+            "fisher_p,mean_min_clearance_m,mean_dropout_fraction,sweep_value\n"
+            "daylight,30,27,0.900000,0.743789,0.965400,27,30,1,0.245000,0.050000,\n"
+            "direct_sunlight,30,3,0.100000,0.034600,0.256211,,,,0.300000,0.500000,\n"
+            "night,30,28,0.933333,0.786765,0.981523,28,30,1,0.200000,0.000000,\n");
+}
+
+TEST(StudyReport, SweepValuesGoToTheCsvAndAReportColumn) {
+  const auto s = experiment::summarise(
+      tableOne(), kOrder, {}, {{"daylight", 0.0}, {"direct_sunlight", 25.0}, {"night", 2.5}});
+  ASSERT_EQ(s.size(), 3u);
+  ASSERT_TRUE(s[1].sweep_value.has_value());
+  EXPECT_DOUBLE_EQ(*s[1].sweep_value, 25.0);
+  const std::string csv = experiment::summaryCsv(s);
+  EXPECT_NE(csv.find("\ndaylight,30,27,0.900000,0.743789,0.965400,,,,0.245000,0.050000,0\n"),
+            std::string::npos)
+      << csv;
+  EXPECT_NE(csv.find(",0.500000,25\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",2.5\n"), std::string::npos) << csv;
+  const std::string md = experiment::reportMarkdown("sweep", s, {}, "sun, W/m^2");
+  EXPECT_NE(md.find("| condition | sun, W/m^2 | successes/trials |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| direct_sunlight | 25 | 3/30 |"), std::string::npos) << md;
+  // Without sweep values there is no sweep column.
+  EXPECT_EQ(
+      experiment::reportMarkdown("plain", experiment::summarise(tableOne(), kOrder, {}), {}, "sun")
+          .find("sun |"),
+      std::string::npos);
+}
+
+TEST(StudyReport, SweepValuesMustNameKnownConditionsAndBeFinite) {
+  EXPECT_THROW((void)experiment::summarise({}, kOrder, {}, {{"dusk", 1.0}}), std::invalid_argument);
+  EXPECT_THROW((void)experiment::summarise({}, kOrder, {}, {{"night", std::nan("")}}),
+               std::invalid_argument);
+}
+
+TEST(StudyReport, CsvQuotesNamesWithCommas) {
+  const auto s = experiment::summarise({}, {"sun, low \"angle\""}, {});
+  EXPECT_NE(experiment::summaryCsv(s).find("\n\"sun, low \"\"angle\"\"\",0,0,,"), std::string::npos)
+      << experiment::summaryCsv(s);
+}
+
+TEST(StudyReport, MarkdownReportSetsTheResultsBesideThePaper) {
+  auto records = tableOne();
+  // Make direct sunlight succeed every time, so its p-value is tiny.
+  for (auto& r : records) {
+    if (r.condition == "direct_sunlight") r.outcome = "success";
+  }
+  const auto s = experiment::summarise(records, kOrder,
+                                       {{"daylight", {27, 30}}, {"direct_sunlight", {3, 30}}});
+  const std::string md = experiment::reportMarkdown("Table 1", s, {"![daylight](daylight.png)"});
+  EXPECT_EQ(
+      md,
+      "# Table 1\n"
+      "\n"
+      "| condition | successes/trials | rate | Wilson 95 % | paper | paper rate | Fisher p |\n"
+      "|---|---|---|---|---|---|---|\n"
+      "| daylight | 27/30 | 0.900 | [0.744, 0.965] | 27/30 | 0.900 | 1.00 |\n"
+      "| direct_sunlight | 30/30 | 1.000 | [0.886, 1.000] | 3/30 | 0.100 | < 0.001 |\n"
+      "| night | 28/30 | 0.933 | [0.787, 0.982] | — | — | — |\n"
+      "\n"
+      "## Failure reasons\n"
+      "\n"
+      "| condition | reason | count |\n"
+      "|---|---|---|\n"
+      "| daylight | collision | 2 |\n"
+      "| daylight | timeout | 1 |\n"
+      "| night | stuck | 2 |\n"
+      "\n"
+      "![daylight](daylight.png)\n");
+}
+
+TEST(StudyReport, MarkdownPValuesHaveThreeSignificantDigits) {
+  // 7/12 vs the paper's 2/10 gives p = 32/323 = 0.0990712...
+  std::vector<experiment::TrialRecord> records;
+  for (int i = 0; i < 12; ++i) records.push_back(trial("a", i, i < 7 ? "success" : "timeout"));
+  const auto s = experiment::summarise(records, {"a"}, {{"a", {2, 10}}});
+  const std::string md = experiment::reportMarkdown("p", s, {});
+  EXPECT_NE(md.find("| a | 7/12 | 0.583 | [0.320, 0.807] | 2/10 | 0.200 | 0.0991 |\n"),
+            std::string::npos)
+      << md;
+}
+
+TEST(StudyReport, MarkdownWithoutFailuresSaysSo) {
+  const auto s = experiment::summarise({trial("a", 0, "success")}, {"a"}, {});
+  const std::string md = experiment::reportMarkdown("ok", s, {});
+  EXPECT_NE(md.find("## Failure reasons\n\nNo failures.\n"), std::string::npos) << md;
+  EXPECT_EQ(md.back(), '\n');
+}
+
+}  // namespace
+}  // namespace corridor::sim

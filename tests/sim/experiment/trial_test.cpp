@@ -1,0 +1,148 @@
+// The closed loop: scenario files, one trial, a small study (threads, shards, merge).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+
+#include "sim/experiment/study.h"
+#include "sim/experiment/study_merge.h"
+#include "sim/experiment/trial.h"
+#include "sim/experiment/trial_record_json.h"
+#include "sim/spec/spec_error.h"
+
+namespace corridor::sim {
+namespace {
+
+const std::string kScenarios = std::string(CORRIDOR_SOURCE_DIR) + "/scenarios/";
+
+std::string jsonOf(const std::vector<experiment::TrialRecord>& records) {
+  std::string out;
+  for (const auto& r : records) out += experiment::toJsonLine(r) + "\n";
+  return out;
+}
+
+TEST(ScenarioSpec, PaperTrialLoadsWithThePapersSettings) {
+  const spec::ScenarioSpec s = spec::loadScenarioSpec(kScenarios + "paper_trial.yaml");
+  EXPECT_EQ(s.robot.name, "pioneer2at");
+  EXPECT_EQ(s.world.name, "paper_corridor");
+  EXPECT_EQ(s.lighting_name, "daylight");
+  EXPECT_DOUBLE_EQ(s.robot.kinect.height_m, 0.39);
+  EXPECT_DOUBLE_EQ(s.navigation.velocity.max_linear_mps, 0.75);
+  // w_max of Eq. 10 is the robot's maximum rotational velocity (300 deg/s for the P2-AT).
+  EXPECT_NEAR(s.navigation.velocity.max_angular_radps, 300.0 * 3.14159265358979323846 / 180.0,
+              1e-9);
+  EXPECT_DOUBLE_EQ(s.navigation.follow_wall.target_distance_m, 0.3);
+  EXPECT_EQ(s.navigation.follow_wall.side, nav::WallSide::kRight);
+  EXPECT_DOUBLE_EQ(s.navigation.nd.footprint.front_m, 0.313);  // from the robot file
+  EXPECT_NEAR(s.start.y_m + 0.5 * s.world.corridor.width_m, 0.6,
+              1e-9);  // 0.6 m from the right wall
+  EXPECT_EQ(s.kinect.resolution, sensors::KinectResolution::kQvga);
+}
+
+class BadScenario : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::path(kScenarios);  // relative paths resolve beside the shipped files
+    path_ = dir_ / ("bad_scenario_" + std::to_string(::getpid()) + ".yaml");
+  }
+  void TearDown() override { std::filesystem::remove(path_); }
+  void expectError(const std::string& text, int line, const std::string& key,
+                   const std::string& problem) {
+    std::ofstream(path_) << text;
+    try {
+      (void)spec::loadScenarioSpec(path_.string());
+      FAIL() << "accepted: " << problem;
+    } catch (const spec::SpecError& e) {
+      EXPECT_EQ(e.where().line, line) << e.what();
+      EXPECT_EQ(e.where().key_path, key) << e.what();
+      EXPECT_NE(std::string(e.what()).find(problem), std::string::npos) << e.what();
+    }
+  }
+  std::filesystem::path dir_, path_;
+};
+
+const std::string kHead =
+    "name: t\nworld: ../worlds/paper_corridor.yaml\nrobot: ../worlds/robots/pioneer2at.yaml\n"
+    "lighting: lighting/night.yaml\n";
+
+TEST_F(BadScenario, EveryMistakeIsNamed) {
+  expectError(kHead + "start: {x_m: 1, y_m: -0.65}\ncolour: red\n", 6, "colour", "unknown key");
+  expectError("name: t\nworld: ../worlds/nowhere.yaml\n", 2, "world", "no such file");
+  expectError(kHead + "start: {x_m: 1, y_m: -1.1}\n", 5, "start", "overlaps a wall");
+  expectError(kHead + "start: {x_m: 5.7, y_m: -0.95}\n", 5, "start",
+              "inside or against box 'box_on_path'");
+  expectError(
+      kHead + "navigation: {follow_wall: {target_distance_m: 2.2}}\nstart: {x_m: 1, y_m: -0.65}\n",
+      5, "navigation.follow_wall.target_distance_m", "leaves no room");
+  expectError(kHead + "kinect: {resolution: xga}\nstart: {x_m: 1, y_m: -0.65}\n", 5,
+              "kinect.resolution", "must be one of vga, qvga");
+  expectError(kHead + "navigation: {nd: {sectors: 2}}\nstart: {x_m: 1, y_m: -0.65}\n", 5,
+              "navigation.nd.sectors", "must lie in [8, 3600]");
+  expectError(kHead + "start: {x_m: 1, y_m: -0.65}\nrandomise: {sun_elevation_deg: [50, 20]}\n", 6,
+              "randomise.sun_elevation_deg", "min <= max");
+}
+
+// A shortened paper trial, to keep tests quick.
+spec::ScenarioSpec shortScenario(double seconds) {
+  spec::ScenarioSpec s = spec::loadScenarioSpec(kScenarios + "paper_trial.yaml");
+  s.success.time_limit_s = seconds;
+  return s;
+}
+
+TEST(Trial, RecordsAtTheirRatesAndEndsWithANamedOutcome) {
+  experiment::Trial trial(shortScenario(2.0), 7);
+  const experiment::TrialRecord& r = trial.run();
+  const std::set<std::string> outcomes = {"success", "collision", "timeout",
+                                          "stuck",   "tipped",    "numerical_error"};
+  EXPECT_EQ(outcomes.count(r.outcome), 1u) << r.outcome;
+  EXPECT_EQ(r.outcome, "timeout");  // 2 s is far too short to traverse 13 m
+  EXPECT_NEAR(r.time_s, 2.0, 1e-6);
+  EXPECT_EQ(r.frames, 60);              // 30 Hz
+  EXPECT_EQ(r.trajectory.size(), 21u);  // 10 Hz, both ends
+  // The profile ramps at 0.3 m/s^2: 0.6 m in the first 2 s.
+  EXPECT_GT(r.path_length_m, 0.5);
+  EXPECT_LT(r.path_length_m, 0.62);
+  EXPECT_GT(r.min_clearance_m, 0.1);
+  EXPECT_EQ(r.seed, 7u);
+}
+
+TEST(Trial, SameSeedSameRecordOtherSeedOtherStart) {
+  const spec::ScenarioSpec s = shortScenario(0.75);
+  experiment::Trial a(s, 11), b(s, 11), c(s, 12);
+  const std::string ja = experiment::toJsonLine(a.run()), jb = experiment::toJsonLine(b.run()),
+                    jc = experiment::toJsonLine(c.run());
+  EXPECT_EQ(ja, jb);
+  EXPECT_NE(ja, jc);
+}
+
+TEST(Study, TrialSeedsAreFixedByStudySeedConditionAndIndex) {
+  EXPECT_EQ(experiment::trialSeed(5, "night", 3), experiment::trialSeed(5, "night", 3));
+  EXPECT_NE(experiment::trialSeed(5, "night", 3), experiment::trialSeed(5, "night", 4));
+  EXPECT_NE(experiment::trialSeed(5, "night", 3), experiment::trialSeed(5, "daylight", 3));
+  EXPECT_NE(experiment::trialSeed(5, "night", 3), experiment::trialSeed(6, "night", 3));
+}
+
+TEST(Study, OneOrTwoThreadsAndShardsGiveTheSameBytes) {
+  spec::StudySpec study = spec::loadStudySpec(kScenarios + "table1.yaml");
+  study.trials = 3;            // 6 trials in all
+  study.conditions.resize(2);  // daylight, direct_sunlight
+  for (auto& c : study.conditions) c.scenario.success.time_limit_s = 0.5;
+  const auto serial = experiment::runStudy(study, 1, 0, 1);
+  const auto parallel = experiment::runStudy(study, 2, 0, 1);
+  ASSERT_EQ(serial.size(), 6u);
+  EXPECT_EQ(jsonOf(serial), jsonOf(parallel));
+  const auto shard0 = experiment::runStudy(study, 2, 0, 2);
+  const auto shard1 = experiment::runStudy(study, 1, 1, 2);
+  EXPECT_EQ(shard0.size(), 4u);  // indices 0 and 2 of each condition
+  const auto merged = experiment::mergeTrials({shard1, shard0}, {"daylight", "direct_sunlight"});
+  EXPECT_EQ(jsonOf(serial), jsonOf(merged));
+  // Trials cycle over the study's corridors.
+  EXPECT_EQ(serial[0].world, "paper_corridor");
+  EXPECT_EQ(serial[1].world, "narrow_doors_corridor");
+}
+
+}  // namespace
+}  // namespace corridor::sim
