@@ -4,11 +4,15 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <vector>
 
+#include "sensors/kinect_pixel_passes.h"
+#include "sensors/pixel_random.h"
 #include "sensors/projector_shadows.h"
 
 namespace corridor::sensors {
@@ -82,7 +86,136 @@ void KinectParams::validate() const {
   if (threads < 1 || threads > 256) fail("threads", threads);
 }
 
-Kinect::Kinect(const KinectParams& params, const nav::CameraMount& mount, std::uint64_t seed)
+struct Kinect::Impl {
+  Impl(const KinectParams& params, const nav::CameraMount& mount, std::uint64_t seed);
+
+  void recordGroundTruth(bool on);
+  void setEnvironment(const KinectEnvironment& environment);
+  void capture(RayCaster& caster, const Eigen::Isometry3d& T_world_base, std::uint64_t frame_index,
+               double stamp_s, nav::DepthFrame& out);
+  [[nodiscard]] double lateralSigmaPx(double incidence_rad) const;
+  [[nodiscard]] double quantisationStep(double z_m) const;
+
+  // The passes' per-pixel terms for a ring of ring_rows_ image rows (see FaultImages): rows pass
+  // through it strip after strip, kept for as long as a later pass reads them. At VGA it holds 32
+  // rows, about 600 KB, which with a strip's rays and hits stays in a core's L2 cache; whole
+  // images of these terms (10 MB a frame) cost memory traffic that slowed two trials run side by
+  // side most.
+  struct TermRing {
+    std::vector<float> true_depth;  // z along the optical axis; NaN for no surface
+    std::vector<float> cos_incidence;
+    std::vector<float> reflectance;      // in-band reflectance of the surface hit
+    std::vector<float> background;       // ambient plus direct sun on the surface point, W/m^2
+    std::vector<std::uint8_t> shadowed;  // written by the shadow pass only; zeros while it is off
+    // What each pixel's surface point gives whichever pixel reports it (lateral noise moves
+    // pixels onto their neighbours' points): computed once per point, then gathered.
+    std::vector<float> lateral_sigma_px;
+    std::vector<float> keep;           // probability of keeping its depth; negative: in shadow
+    std::vector<float> noise_sigma_m;  // axial sigma, raised where the contrast is low
+    void resize(std::size_t pixels);
+  };
+  // One band's working state: the current strip's rays and hits (strip-local, reused strip after
+  // strip, so they stay in the cache), the strip's sun-visibility queries, and the band's ring of
+  // per-pixel terms.
+  struct BandScratch {
+    std::vector<float> camera_z;  // the unit camera rays' optical-axis components
+    RayDirections world_rays;
+    HitImage hits;
+    std::vector<std::uint8_t> sunlit;   // per pixel of the strip: whether the sun reaches it
+    std::vector<Segment> segments;      // from each queried surface point towards the sun
+    std::vector<std::uint8_t> blocked;  // the caster's answers
+    std::vector<std::int32_t> pixel;    // the pixel of each query, within the strip
+    std::vector<float> sun_facing;      // cosine between each queried surface and the sun
+    // Per pixel of the strip: its visibility ray's start (NaN: no surface facing the sun), and
+    // whether and where that ray leaves through a window.
+    std::vector<double> sun_start_x;
+    std::vector<double> sun_start_y;
+    std::vector<double> sun_start_z;
+    std::vector<std::uint8_t> sun_crossed;
+    std::vector<double> sun_crossing_x;
+    std::vector<double> sun_crossing_y;
+    std::vector<double> sun_crossing_z;
+    std::vector<float> projector_column;  // the strip's projector columns, row by row
+    std::vector<float> padded_depth;      // pass 1's copy of a row's depth (width + 2)
+    TermRing ring;
+  };
+
+  // Everything of a frame that a band of rows can do on its own (see runBand's comment).
+  void runBand(RayCaster& caster, std::uint64_t frame_index, int row_begin, int row_end,
+               BandScratch& scratch, nav::DepthFrame& out, KinectFrameStats& stats);
+  // The row-local steps of runBand, run strip by strip.
+  void castAndDescribeRows(RayCaster& caster, int row_begin, int row_end, BandScratch& scratch);
+  void collectSunQueries(int row_begin, int row_end, BandScratch& scratch) const;
+  void markProjectorShadows(int row_begin, int row_end, BandScratch& scratch) const;
+  // Returns how many of the strip's pixels the sun reaches.
+  int applySunlight(RayCaster& caster, int row_begin, BandScratch& scratch) const;
+  void copyGroundTruth(int row_begin, int row_end, const BandScratch& scratch);
+  void prepareSourceTermsForRows(int row_begin, int row_end, BandScratch& scratch) const;
+  void applyFaultsToRows(std::uint64_t frame_index, int row_begin, int row_end,
+                         const BandScratch& scratch, nav::DepthFrame& out,
+                         KinectFrameStats& stats) const;
+  // Where image row v starts in a band's ring of per-pixel terms.
+  [[nodiscard]] std::size_t ringOffset(int v) const {
+    return static_cast<std::size_t>(v & (ring_rows_ - 1)) * intrinsics_.width;
+  }
+  // Whether the sun, seen through a window and unblocked, blinds this frame.
+  void prepareSunBlinding(RayCaster& caster);
+  // The unit ray of pixel (u, v) in the optical frame, as worldRaysForRows makes it.
+  [[nodiscard]] Eigen::Vector3f cameraRay(int u, int v) const;
+
+  KinectParams params_;
+  nav::CameraMount mount_;
+  nav::CameraIntrinsics intrinsics_;
+  PixelRandom random_;
+  KinectEnvironment environment_;
+  std::vector<float> reflectance_by_surface_{0.5f};  // environment_'s, then 0.5 for the rest
+  Eigen::Vector3d sun_direction_world_ = Eigen::Vector3d::UnitZ();
+  WindowsTowards sun_windows_;  // environment_'s windows, towards the sun
+
+  // Per-frame working state, reused from frame to frame.
+  Eigen::Isometry3d T_world_camera_ = Eigen::Isometry3d::Identity();
+  // The unnormalised ray of pixel (u, v) is (camera_ray_x_[u], camera_ray_y_[v], 1): rays are
+  // made per strip from these, which is cheaper than reading a whole image of them back.
+  std::vector<float> camera_ray_x_;
+  std::vector<float> camera_ray_y_;
+  // The ground truth, whole images, while recordGroundTruth is on.
+  bool record_ground_truth_ = false;
+  std::vector<std::int32_t> surface_id_;  // what each nominal ray met first; -1 for nothing
+  std::vector<float> true_depth_;         // z along the optical axis; NaN for no surface
+  std::vector<std::uint8_t> sunlit_;
+  std::vector<std::uint8_t> shadowed_;
+  std::vector<BandScratch> scratch_;
+  // Functions of the incidence angle, tabulated over its cosine (see AngleTables).
+  static constexpr int kAngleTableSize = 2048;
+  // Rows per strip of runBand: two ray tiles high; a VGA strip's rays and hits take about 250 KB,
+  // well inside a core's L2 cache.
+  static constexpr int kStripRows = 8;
+  // The most rows the lateral noise can move a pixel (with a margin), from the lateral sigma
+  // table and the Gaussian table's extreme quantile.
+  int max_shift_rows_ = 1;
+  // The rows a band works out beyond its own on each side: whole strips covering the rows its
+  // own rows read through the lateral shift, plus the row above or below those for the edge test.
+  int halo_rows_ = kStripRows;
+  // The height of each band's ring: a power of two, enough for the rows still read while a strip
+  // is written (see runBand).
+  int ring_rows_ = kStripRows;
+  std::vector<float> angle_lateral_sigma_px_;
+  std::vector<float> angle_grazing_keep_;
+  std::vector<float> angle_axial_factor_;
+  // The passes' per-frame constants, fixed by the params (a switched-off fault is a neutral
+  // value here and in the angle tables); only the fault pass's frame key changes per frame.
+  // angle_tables_ points into the angle_ vectors above, which is safe because an Impl never
+  // moves: the Kinect moves its pointer.
+  AngleTables angle_tables_;
+  SourceTermConstants source_constants_;
+  FaultConstants fault_constants_;
+  std::vector<KinectFrameStats> band_stats_;
+  bool sun_blinding_ = false;
+  Eigen::Vector3f sun_direction_camera_ = Eigen::Vector3f::UnitZ();
+  KinectFrameStats stats_;
+};
+
+Kinect::Impl::Impl(const KinectParams& params, const nav::CameraMount& mount, std::uint64_t seed)
     : params_(params),
       mount_(mount),
       intrinsics_(kinectIntrinsics(params.resolution)),
@@ -162,7 +295,7 @@ Kinect::Kinect(const KinectParams& params, const nav::CameraMount& mount, std::u
   band_stats_.resize(static_cast<std::size_t>(params_.threads));
 }
 
-void Kinect::TermRing::resize(std::size_t pixels) {
+void Kinect::Impl::TermRing::resize(std::size_t pixels) {
   true_depth.resize(pixels);
   cos_incidence.resize(pixels);
   reflectance.resize(pixels);
@@ -173,7 +306,7 @@ void Kinect::TermRing::resize(std::size_t pixels) {
   noise_sigma_m.resize(pixels);
 }
 
-void Kinect::recordGroundTruth(bool on) {
+void Kinect::Impl::recordGroundTruth(bool on) {
   record_ground_truth_ = on;
   const auto pixels = on ? static_cast<std::size_t>(intrinsics_.width) * intrinsics_.height : 0;
   surface_id_.assign(pixels, -1);
@@ -182,7 +315,7 @@ void Kinect::recordGroundTruth(bool on) {
   shadowed_.assign(pixels, 0);
 }
 
-void Kinect::setEnvironment(const KinectEnvironment& environment) {
+void Kinect::Impl::setEnvironment(const KinectEnvironment& environment) {
   environment.lighting.validate();
   environment_ = environment;
   reflectance_by_surface_ = environment_.reflectance;
@@ -197,18 +330,18 @@ double Kinect::axialSigma(double z_m, double incidence_rad) {
   return nguyenAxialSigma(z_m, ratio * ratio);
 }
 
-double Kinect::lateralSigmaPx(double incidence_rad) const {
+double Kinect::Impl::lateralSigmaPx(double incidence_rad) const {
   const double t = std::min(std::abs(incidence_rad), kMaxModelAngleRad);
   const double lateral_scale = intrinsics_.fx_px / 571.26;  // the lateral noise was measured at VGA
   return lateral_scale * (params_.lateral_sigma_vga_px + 0.035 * (t / (std::numbers::pi / 2 - t)));
 }
 
-double Kinect::quantisationStep(double z_m) const {
+double Kinect::Impl::quantisationStep(double z_m) const {
   return z_m * z_m * params_.disparity_step_px /
          (params_.disparity_focal_px * std::abs(params_.projector_offset_x_m));
 }
 
-void Kinect::prepareSunBlinding(RayCaster& caster) {
+void Kinect::Impl::prepareSunBlinding(RayCaster& caster) {
   sun_blinding_ = false;
   const Lighting& light = environment_.lighting;
   if (!params_.faults.light || !light.sun || light.sun_irradiance_w_m2 <= 0.0) return;
@@ -233,8 +366,8 @@ void Kinect::prepareSunBlinding(RayCaster& caster) {
   sun_direction_camera_ = s_cam.cast<float>();
 }
 
-void Kinect::runBand(RayCaster& caster, std::uint64_t frame_index, int row_begin, int row_end,
-                     BandScratch& scratch, nav::DepthFrame& out, KinectFrameStats& stats) {
+void Kinect::Impl::runBand(RayCaster& caster, std::uint64_t frame_index, int row_begin, int row_end,
+                           BandScratch& scratch, nav::DepthFrame& out, KinectFrameStats& stats) {
   const int height = intrinsics_.height;
   // The band's rows read the terms of rows up to max_shift_rows_ away, and those the depth of the
   // rows beside them: the band works out those rows of its neighbours too (a halo of whole
@@ -274,8 +407,8 @@ void Kinect::runBand(RayCaster& caster, std::uint64_t frame_index, int row_begin
   }
 }
 
-void Kinect::castAndDescribeRows(RayCaster& caster, int row_begin, int row_end,
-                                 BandScratch& scratch) {
+void Kinect::Impl::castAndDescribeRows(RayCaster& caster, int row_begin, int row_end,
+                                       BandScratch& scratch) {
   const int w = intrinsics_.width;
   const std::size_t count = static_cast<std::size_t>(row_end - row_begin) * w;
   scratch.camera_z.resize(count);
@@ -310,7 +443,7 @@ void Kinect::castAndDescribeRows(RayCaster& caster, int row_begin, int row_end,
   surfaceTermsForPixels(images, 0, count);
 }
 
-void Kinect::collectSunQueries(int row_begin, int row_end, BandScratch& scratch) const {
+void Kinect::Impl::collectSunQueries(int row_begin, int row_end, BandScratch& scratch) const {
   scratch.segments.clear();
   scratch.pixel.clear();
   scratch.sun_facing.clear();
@@ -358,7 +491,7 @@ void Kinect::collectSunQueries(int row_begin, int row_end, BandScratch& scratch)
   }
 }
 
-int Kinect::applySunlight(RayCaster& caster, int row_begin, BandScratch& scratch) const {
+int Kinect::Impl::applySunlight(RayCaster& caster, int row_begin, BandScratch& scratch) const {
   // The strip's queries go to the caster in one call, so that each is answered beside the same
   // others whatever the thread count (see forEachBand).
   if (scratch.segments.empty()) return 0;
@@ -378,7 +511,7 @@ int Kinect::applySunlight(RayCaster& caster, int row_begin, BandScratch& scratch
   return sunlit;
 }
 
-void Kinect::copyGroundTruth(int row_begin, int row_end, const BandScratch& scratch) {
+void Kinect::Impl::copyGroundTruth(int row_begin, int row_end, const BandScratch& scratch) {
   const std::size_t count = static_cast<std::size_t>(row_end - row_begin) * intrinsics_.width;
   const std::size_t begin = static_cast<std::size_t>(row_begin) * intrinsics_.width;
   const std::size_t at = ringOffset(row_begin);
@@ -388,7 +521,7 @@ void Kinect::copyGroundTruth(int row_begin, int row_end, const BandScratch& scra
   std::copy_n(scratch.ring.shadowed.data() + at, count, shadowed_.data() + begin);
 }
 
-void Kinect::markProjectorShadows(int row_begin, int row_end, BandScratch& scratch) const {
+void Kinect::Impl::markProjectorShadows(int row_begin, int row_end, BandScratch& scratch) const {
   // The sweep writes every byte of the strip's rows; with the fault off, the ring's shadow bytes
   // keep the zeros they were made with.
   if (!params_.faults.projector_shadows) return;
@@ -400,7 +533,8 @@ void Kinect::markProjectorShadows(int row_begin, int row_end, BandScratch& scrat
                           scratch.ring.shadowed.data() + begin);
 }
 
-void Kinect::prepareSourceTermsForRows(int row_begin, int row_end, BandScratch& scratch) const {
+void Kinect::Impl::prepareSourceTermsForRows(int row_begin, int row_end,
+                                             BandScratch& scratch) const {
   TermRing& ring = scratch.ring;
   const int height = intrinsics_.height;
   for (int v = row_begin; v < row_end; ++v) {
@@ -437,13 +571,13 @@ void Kinect::prepareSourceTermsForRows(int row_begin, int row_end, BandScratch& 
   }
 }
 
-Eigen::Vector3f Kinect::cameraRay(int u, int v) const {
+Eigen::Vector3f Kinect::Impl::cameraRay(int u, int v) const {
   return unitCameraRay(camera_ray_x_[u], camera_ray_y_[v]);
 }
 
-void Kinect::applyFaultsToRows(std::uint64_t frame_index, int row_begin, int row_end,
-                               const BandScratch& scratch, nav::DepthFrame& out,
-                               KinectFrameStats& stats) const {
+void Kinect::Impl::applyFaultsToRows(std::uint64_t frame_index, int row_begin, int row_end,
+                                     const BandScratch& scratch, nav::DepthFrame& out,
+                                     KinectFrameStats& stats) const {
   FaultImages images;
   images.width = intrinsics_.width;
   images.height = intrinsics_.height;
@@ -458,8 +592,8 @@ void Kinect::applyFaultsToRows(std::uint64_t frame_index, int row_begin, int row
   faultsForRows(images, constants, row_begin, row_end, stats);
 }
 
-void Kinect::capture(RayCaster& caster, const Eigen::Isometry3d& T_world_base,
-                     std::uint64_t frame_index, double stamp_s, nav::DepthFrame& out) {
+void Kinect::Impl::capture(RayCaster& caster, const Eigen::Isometry3d& T_world_base,
+                           std::uint64_t frame_index, double stamp_s, nav::DepthFrame& out) {
   T_world_camera_ = T_world_base * mount_.T_base_camera();
   caster.sync();
   prepareSunBlinding(caster);
@@ -474,5 +608,45 @@ void Kinect::capture(RayCaster& caster, const Eigen::Isometry3d& T_world_base,
   stats_ = {};
   for (const auto& s : band_stats_) stats_ += s;
 }
+
+Kinect::Kinect(const KinectParams& params, const nav::CameraMount& mount, std::uint64_t seed)
+    : impl_(std::make_unique<Impl>(params, mount, seed)) {}
+
+Kinect::~Kinect() = default;
+Kinect::Kinect(Kinect&&) noexcept = default;
+Kinect& Kinect::operator=(Kinect&&) noexcept = default;
+
+void Kinect::setEnvironment(const KinectEnvironment& environment) {
+  impl_->setEnvironment(environment);
+}
+
+void Kinect::capture(RayCaster& caster, const Eigen::Isometry3d& T_world_base,
+                     std::uint64_t frame_index, double stamp_s, nav::DepthFrame& out) {
+  impl_->capture(caster, T_world_base, frame_index, stamp_s, out);
+}
+
+const KinectParams& Kinect::params() const { return impl_->params_; }
+
+const nav::CameraMount& Kinect::mount() const { return impl_->mount_; }
+
+const nav::CameraIntrinsics& Kinect::intrinsics() const { return impl_->intrinsics_; }
+
+void Kinect::recordGroundTruth(bool on) { impl_->recordGroundTruth(on); }
+
+const std::vector<std::int32_t>& Kinect::lastSurfaceIds() const { return impl_->surface_id_; }
+
+const std::vector<float>& Kinect::lastTrueDepth() const { return impl_->true_depth_; }
+
+const std::vector<std::uint8_t>& Kinect::lastSunlit() const { return impl_->sunlit_; }
+
+const std::vector<std::uint8_t>& Kinect::lastShadowed() const { return impl_->shadowed_; }
+
+const KinectFrameStats& Kinect::lastStats() const { return impl_->stats_; }
+
+double Kinect::lateralSigmaPx(double incidence_rad) const {
+  return impl_->lateralSigmaPx(incidence_rad);
+}
+
+double Kinect::quantisationStep(double z_m) const { return impl_->quantisationStep(z_m); }
 
 }  // namespace corridor::sensors

@@ -1,17 +1,15 @@
 #pragma once
 
 #include <Eigen/Geometry>
-#include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "nav/camera_mount.h"
 #include "nav/depth_frame.h"
 #include "sensors/kinect_frame_stats.h"
 #include "sensors/kinect_intrinsics.h"
-#include "sensors/kinect_pixel_passes.h"
 #include "sensors/lighting.h"
-#include "sensors/pixel_random.h"
 #include "sensors/ray_caster.h"
 
 namespace corridor::sensors {
@@ -69,11 +67,25 @@ struct KinectEnvironment {
 };
 
 /// A simulated Kinect v1 depth camera: ray casts the world through a RayCaster, then applies the
-/// sensor's faults, all drawn from counter-based randomness keyed by the trial seed.
+/// sensor's faults, all drawn from counter-based randomness keyed by the trial seed. Buffers are
+/// reused across frames; one instance is not itself thread-safe (its rows run over
+/// `params.threads` threads inside capture()).
 class Kinect {
  public:
-  /// `mount` places the camera on the robot; `seed` is the trial seed.
+  /// `mount` places the camera on the robot; `seed` is the trial seed. Throws
+  /// std::invalid_argument when `params` or `mount` is invalid.
   Kinect(const KinectParams& params, const nav::CameraMount& mount, std::uint64_t seed);
+  /// Frees the buffers.
+  ~Kinect();
+  /// Moves the state; the moved-from instance may only be destroyed or assigned to.
+  Kinect(Kinect&&) noexcept;
+  /// See the move constructor.
+  Kinect& operator=(Kinect&&) noexcept;
+  /// Not copyable: the state holds a frame's worth of buffers per thread, and nothing needs two
+  /// sensors with the same history.
+  Kinect(const Kinect&) = delete;
+  /// Not copyable.
+  Kinect& operator=(const Kinect&) = delete;
 
   /// Sets the lighting, windows and reflectances used from the next frame on.
   void setEnvironment(const KinectEnvironment& environment);
@@ -82,24 +94,27 @@ class Kinect {
   void capture(RayCaster& caster, const Eigen::Isometry3d& T_world_base, std::uint64_t frame_index,
                double stamp_s, nav::DepthFrame& out);
 
-  [[nodiscard]] const KinectParams& params() const { return params_; }
-  [[nodiscard]] const nav::CameraMount& mount() const { return mount_; }
-  [[nodiscard]] const nav::CameraIntrinsics& intrinsics() const { return intrinsics_; }
+  /// The validated parameters.
+  [[nodiscard]] const KinectParams& params() const;
+  /// The validated mount.
+  [[nodiscard]] const nav::CameraMount& mount() const;
+  /// The intrinsics of `params().resolution`, which every captured frame carries.
+  [[nodiscard]] const nav::CameraIntrinsics& intrinsics() const;
   /// Keeps the per-pixel ground truth below for each frame captured from now on (`false` stops
   /// it and frees the images). Off by default: a frame's passes hold their per-pixel state for a
   /// few rows at a time, and whole images of it cost memory traffic that a trial does not need.
   void recordGroundTruth(bool on);
   /// Per-pixel ground truth of the last frame captured while recording (empty before), before any
   /// fault: the id of the surface each nominal ray met first (-1: none).
-  [[nodiscard]] const std::vector<std::int32_t>& lastSurfaceIds() const { return surface_id_; }
+  [[nodiscard]] const std::vector<std::int32_t>& lastSurfaceIds() const;
   /// True z-depth per pixel of the last frame (NaN: no surface).
-  [[nodiscard]] const std::vector<float>& lastTrueDepth() const { return true_depth_; }
+  [[nodiscard]] const std::vector<float>& lastTrueDepth() const;
   /// 1 where the sun reached the pixel's surface point in the last frame.
-  [[nodiscard]] const std::vector<std::uint8_t>& lastSunlit() const { return sunlit_; }
+  [[nodiscard]] const std::vector<std::uint8_t>& lastSunlit() const;
   /// 1 where the projector could not light the pixel's surface point in the last frame.
-  [[nodiscard]] const std::vector<std::uint8_t>& lastShadowed() const { return shadowed_; }
+  [[nodiscard]] const std::vector<std::uint8_t>& lastShadowed() const;
   /// Statistics of the last captured frame.
-  [[nodiscard]] const KinectFrameStats& lastStats() const { return stats_; }
+  [[nodiscard]] const KinectFrameStats& lastStats() const;
   /// Model standard deviation of the axial noise at depth z and incidence angle (Nguyen 2012).
   [[nodiscard]] static double axialSigma(double z_m, double incidence_rad);
   /// Model standard deviation of the lateral noise, in this camera's pixels, at an incidence angle
@@ -110,121 +125,11 @@ class Kinect {
   [[nodiscard]] double quantisationStep(double z_m) const;
 
  private:
-  struct BandScratch;
-  // Everything of a frame that a band of rows can do on its own (see runBand's comment).
-  void runBand(RayCaster& caster, std::uint64_t frame_index, int row_begin, int row_end,
-               BandScratch& scratch, nav::DepthFrame& out, KinectFrameStats& stats);
-  // The row-local steps of runBand, run strip by strip.
-  void castAndDescribeRows(RayCaster& caster, int row_begin, int row_end, BandScratch& scratch);
-  void collectSunQueries(int row_begin, int row_end, BandScratch& scratch) const;
-  void markProjectorShadows(int row_begin, int row_end, BandScratch& scratch) const;
-  // Returns how many of the strip's pixels the sun reaches.
-  int applySunlight(RayCaster& caster, int row_begin, BandScratch& scratch) const;
-  void copyGroundTruth(int row_begin, int row_end, const BandScratch& scratch);
-  void prepareSourceTermsForRows(int row_begin, int row_end, BandScratch& scratch) const;
-  void applyFaultsToRows(std::uint64_t frame_index, int row_begin, int row_end,
-                         const BandScratch& scratch, nav::DepthFrame& out,
-                         KinectFrameStats& stats) const;
-  // Where image row v starts in a band's ring of per-pixel terms.
-  [[nodiscard]] std::size_t ringOffset(int v) const {
-    return static_cast<std::size_t>(v & (ring_rows_ - 1)) * intrinsics_.width;
-  }
-  // Whether the sun, seen through a window and unblocked, blinds this frame.
-  void prepareSunBlinding(RayCaster& caster);
-  // The unit ray of pixel (u, v) in the optical frame, as worldRaysForRows makes it.
-  [[nodiscard]] Eigen::Vector3f cameraRay(int u, int v) const;
-
-  KinectParams params_;
-  nav::CameraMount mount_;
-  nav::CameraIntrinsics intrinsics_;
-  PixelRandom random_;
-  KinectEnvironment environment_;
-  std::vector<float> reflectance_by_surface_{0.5f};  // environment_'s, then 0.5 for the rest
-  Eigen::Vector3d sun_direction_world_ = Eigen::Vector3d::UnitZ();
-  WindowsTowards sun_windows_;  // environment_'s windows, towards the sun
-
-  // Per-frame working state, reused from frame to frame.
-  Eigen::Isometry3d T_world_camera_ = Eigen::Isometry3d::Identity();
-  // The unnormalised ray of pixel (u, v) is (camera_ray_x_[u], camera_ray_y_[v], 1): rays are
-  // made per strip from these, which is cheaper than reading a whole image of them back.
-  std::vector<float> camera_ray_x_;
-  std::vector<float> camera_ray_y_;
-  // The ground truth, whole images, while recordGroundTruth is on.
-  bool record_ground_truth_ = false;
-  std::vector<std::int32_t> surface_id_;  // what each nominal ray met first; -1 for nothing
-  std::vector<float> true_depth_;         // z along the optical axis; NaN for no surface
-  std::vector<std::uint8_t> sunlit_;
-  std::vector<std::uint8_t> shadowed_;
-  // The passes' per-pixel terms for a ring of ring_rows_ image rows (see FaultImages): rows pass
-  // through it strip after strip, kept for as long as a later pass reads them. At VGA it holds 32
-  // rows, about 600 KB, which with a strip's rays and hits stays in a core's L2 cache; whole
-  // images of these terms (10 MB a frame) cost memory traffic that slowed two trials run side by
-  // side most.
-  struct TermRing {
-    std::vector<float> true_depth;  // z along the optical axis; NaN for no surface
-    std::vector<float> cos_incidence;
-    std::vector<float> reflectance;      // in-band reflectance of the surface hit
-    std::vector<float> background;       // ambient plus direct sun on the surface point, W/m^2
-    std::vector<std::uint8_t> shadowed;  // written by the shadow pass only; zeros while it is off
-    // What each pixel's surface point gives whichever pixel reports it (lateral noise moves
-    // pixels onto their neighbours' points): computed once per point, then gathered.
-    std::vector<float> lateral_sigma_px;
-    std::vector<float> keep;           // probability of keeping its depth; negative: in shadow
-    std::vector<float> noise_sigma_m;  // axial sigma, raised where the contrast is low
-    void resize(std::size_t pixels);
-  };
-  // One band's working state: the current strip's rays and hits (strip-local, reused strip after
-  // strip, so they stay in the cache), the strip's sun-visibility queries, and the band's ring of
-  // per-pixel terms.
-  struct BandScratch {
-    std::vector<float> camera_z;  // the unit camera rays' optical-axis components
-    RayDirections world_rays;
-    HitImage hits;
-    std::vector<std::uint8_t> sunlit;   // per pixel of the strip: whether the sun reaches it
-    std::vector<Segment> segments;      // from each queried surface point towards the sun
-    std::vector<std::uint8_t> blocked;  // the caster's answers
-    std::vector<std::int32_t> pixel;    // the pixel of each query, within the strip
-    std::vector<float> sun_facing;      // cosine between each queried surface and the sun
-    // Per pixel of the strip: its visibility ray's start (NaN: no surface facing the sun), and
-    // whether and where that ray leaves through a window.
-    std::vector<double> sun_start_x;
-    std::vector<double> sun_start_y;
-    std::vector<double> sun_start_z;
-    std::vector<std::uint8_t> sun_crossed;
-    std::vector<double> sun_crossing_x;
-    std::vector<double> sun_crossing_y;
-    std::vector<double> sun_crossing_z;
-    std::vector<float> projector_column;  // the strip's projector columns, row by row
-    std::vector<float> padded_depth;      // pass 1's copy of a row's depth (width + 2)
-    TermRing ring;
-  };
-  std::vector<BandScratch> scratch_;
-  // Functions of the incidence angle, tabulated over its cosine (see AngleTables).
-  static constexpr int kAngleTableSize = 2048;
-  // Rows per strip of runBand: two ray tiles high; a VGA strip's rays and hits take about 250 KB,
-  // well inside a core's L2 cache.
-  static constexpr int kStripRows = 8;
-  // The most rows the lateral noise can move a pixel (with a margin), from the lateral sigma
-  // table and the Gaussian table's extreme quantile.
-  int max_shift_rows_ = 1;
-  // The rows a band works out beyond its own on each side: whole strips covering the rows its
-  // own rows read through the lateral shift, plus the row above or below those for the edge test.
-  int halo_rows_ = kStripRows;
-  // The height of each band's ring: a power of two, enough for the rows still read while a strip
-  // is written (see runBand).
-  int ring_rows_ = kStripRows;
-  std::vector<float> angle_lateral_sigma_px_;
-  std::vector<float> angle_grazing_keep_;
-  std::vector<float> angle_axial_factor_;
-  // The passes' per-frame constants, fixed by the params (a switched-off fault is a neutral
-  // value here and in the angle tables); only the fault pass's frame key changes per frame.
-  AngleTables angle_tables_;
-  SourceTermConstants source_constants_;
-  FaultConstants fault_constants_;
-  std::vector<KinectFrameStats> band_stats_;
-  bool sun_blinding_ = false;
-  Eigen::Vector3f sun_direction_camera_ = Eigen::Vector3f::UnitZ();
-  KinectFrameStats stats_;
+  // The per-frame working state (rings of per-pixel terms, bands, halos, strip scratch) and the
+  // tables made from the params: kept out of this header so that its includers neither see nor
+  // rebuild for them.
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace corridor::sensors

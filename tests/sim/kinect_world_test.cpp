@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sensors/kinect.h"
+#include "sensors/pixel_random.h"
 #include "sim/bullet_ray_caster.h"
 #include "sim/embree_ray_caster.h"
 #include "sim/kinect_environment.h"
