@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sensors/kinect.h"
+#include "sensors/pixel_random.h"
 #include "sim/casting/bullet_ray_caster.h"
 #include "sim/casting/embree_ray_caster.h"
 #include "sim/casting/kinect_environment.h"
