@@ -1,7 +1,6 @@
 find_package(CLI11 REQUIRED)
 
 add_executable(corridor-sim
-  build_identity_json.cpp
   capture_command.cpp
   corridor_sim_main.cpp
   drive_command.cpp

@@ -9,7 +9,7 @@
 #include "sim/render/gl_canvas.h"
 #include "sim/render/trial_views.h"
 #include "sim/spec/scenario_spec.h"
-#include "tools/build_identity_json.h"
+#include "sim/experiment/build_identity_json.h"
 #include "tools/output_folder.h"
 #include "tools/trial_selection.h"
 
@@ -51,7 +51,7 @@ int runTrialCommand(const RunOptions& options, std::ostream& out, std::ostream& 
     const std::filesystem::path dir(options.out_dir);
     // The trial's own facts, as trials.jsonl has them, and what computed them.
     auto trial_json = nlohmann::ordered_json::parse(sim::experiment::toJsonLine(r));
-    trial_json["build"] = buildIdentityJson();
+    trial_json["build"] = sim::experiment::buildIdentityJson();
     sim::experiment::writeFileAtomically((dir / "trial.json").string(), trial_json.dump() + "\n");
     std::ostringstream csv;
     csv << std::setprecision(9) << "t_s,x_m,y_m,yaw_rad\n";

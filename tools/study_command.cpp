@@ -10,13 +10,16 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
 #include <utility>
 
+#include "sim/experiment/build_identity_json.h"
 #include "sim/experiment/study.h"
+#include "sim/experiment/study_folder.h"
 #include "sim/experiment/study_merge.h"
 #include "sim/experiment/study_report.h"
 #include "sim/experiment/trial_record_json.h"
@@ -24,105 +27,12 @@
 #include "sim/render/sweep_plot.h"
 #include "sim/render/trial_views.h"
 #include "sim/spec/spec_error.h"
-#include "tools/build_identity_json.h"
 #include "tools/output_folder.h"
 #include "tools/study_progress.h"
 
 namespace corridor::tools {
 
 namespace {
-
-// Each finished trial is appended here while a study runs; removed once trials.jsonl is written.
-constexpr char kJournal[] = "trials.journal.jsonl";
-
-// What merge needs to rebuild the report: the study's name, its conditions in order, the paper,
-// and the sweep axis with each condition's value on it (none when the study is not a sweep).
-// Also the study file (absolute), to draw the top views again over merged trials, and what
-// resume needs: the options it ran with.
-struct StudyMeta {
-  std::string name;
-  std::vector<std::string> conditions;
-  std::map<std::string, sim::spec::PaperCount> paper;
-  std::string sweep_axis;
-  std::map<std::string, double> sweep_values;
-  std::string study_file;
-  int trials = 0;             // per condition
-  std::string shard = "0/1";  // "merged" for a folder merge wrote, which cannot be resumed
-  // What computed the trials: a study's shards and resumed runs must share its arithmetic class.
-  nlohmann::ordered_json build;
-};
-
-std::string metaJson(const StudyMeta& meta) {
-  nlohmann::ordered_json j;
-  j["name"] = meta.name;
-  j["conditions"] = meta.conditions;
-  nlohmann::ordered_json paper = nlohmann::ordered_json::object();
-  for (const auto& [name, count] : meta.paper)
-    paper[name] = {{"successes", count.successes}, {"trials", count.trials}};
-  j["paper"] = paper;
-  if (!meta.sweep_axis.empty()) {
-    j["sweep_axis"] = meta.sweep_axis;
-    nlohmann::ordered_json values = nlohmann::ordered_json::object();
-    for (const auto& name : meta.conditions) values[name] = meta.sweep_values.at(name);
-    j["sweep_values"] = values;
-  }
-  j["study_file"] = meta.study_file;
-  j["trials"] = meta.trials;
-  j["shard"] = meta.shard;
-  if (!meta.build.is_null()) j["build"] = meta.build;
-  return j.dump(2) + "\n";
-}
-
-StudyMeta readMeta(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot read (is this a study output folder?)");
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  if (j.is_discarded() || !j.is_object()) throw std::runtime_error(path + ": not valid JSON");
-  StudyMeta meta;
-  meta.name = j.at("name").get<std::string>();
-  meta.conditions = j.at("conditions").get<std::vector<std::string>>();
-  for (const auto& [name, count] : j.at("paper").items()) {
-    meta.paper[name] = {count.at("successes").get<int>(), count.at("trials").get<int>()};
-  }
-  // Absent in the study.json of a study without a sweep.
-  if (j.contains("sweep_axis")) {
-    meta.sweep_axis = j.at("sweep_axis").get<std::string>();
-    for (const auto& [name, value] : j.at("sweep_values").items())
-      meta.sweep_values[name] = value.get<double>();
-  }
-  meta.study_file = j.value("study_file", "");
-  meta.trials = j.value("trials", 0);
-  meta.shard = j.value("shard", "0/1");
-  if (j.contains("build")) meta.build = j.at("build");
-  return meta;
-}
-
-void writeResults(const std::filesystem::path& dir, const StudyMeta& meta,
-                  const std::vector<sim::experiment::TrialRecord>& records,
-                  const std::vector<std::string>& report_extra = {}) {
-  std::string lines;
-  for (const auto& r : records) lines += sim::experiment::toJsonLine(r) + "\n";
-  sim::experiment::writeFileAtomically((dir / "trials.jsonl").string(), lines);
-  const auto summaries =
-      sim::experiment::summarise(records, meta.conditions, meta.paper, meta.sweep_values);
-  sim::experiment::writeFileAtomically((dir / "summary.csv").string(),
-                                       sim::experiment::summaryCsv(summaries));
-  std::vector<std::string> extra_lines;
-  // A sweep gets its plot (a shard that owns no trial of any condition has no point to draw),
-  // linked before the other pictures.
-  const auto points = sim::render::sweepPoints(summaries);
-  if (!meta.sweep_axis.empty() && !points.empty()) {
-    sim::render::drawSweepPlot(points, meta.name + ": success rate", meta.sweep_axis)
-        .writePng((dir / "sweep.png").string());
-    extra_lines.push_back("![success rate against " + meta.sweep_axis + "](sweep.png)");
-    if (!report_extra.empty()) extra_lines.push_back("");
-  }
-  extra_lines.insert(extra_lines.end(), report_extra.begin(), report_extra.end());
-  sim::experiment::writeFileAtomically(
-      (dir / "report.md").string(),
-      sim::experiment::reportMarkdown(meta.name, summaries, extra_lines, meta.sweep_axis));
-  sim::experiment::writeFileAtomically((dir / "study.json").string(), metaJson(meta));
-}
 
 // Draws one top view per condition into `dir` and returns the report's lines linking them; adds
 // the file names to `pictures`. Throws std::runtime_error if OSMesa or a file write fails.
@@ -183,251 +93,218 @@ class StopOnSignal {
   struct sigaction old_term_ {};
 };
 
-// The trials a resumed study already has: its trials.jsonl and the journal of the run that was
-// stopped. Each must belong to this study (condition, index within the trial count and shard,
-// and the seed the study derives for it).
-std::vector<sim::experiment::TrialRecord> finishedTrials(const std::filesystem::path& dir,
-                                                         const sim::spec::StudySpec& study,
-                                                         int shard, int shards, std::ostream& out) {
-  std::vector<sim::experiment::TrialRecord> all;
-  if (std::filesystem::exists(dir / "trials.jsonl"))
-    all = sim::experiment::readTrialsJsonl((dir / "trials.jsonl").string());
-  if (std::filesystem::exists(dir / kJournal)) {
-    bool dropped = false;
-    for (auto& r : sim::experiment::readTrialsJournal((dir / kJournal).string(), dropped))
-      all.push_back(std::move(r));
-    if (dropped) out << "ignored the last journal line, cut short when the run was stopped\n";
-  }
-  std::map<std::pair<std::string, int>, sim::experiment::TrialRecord> unique;
-  std::set<std::string> names;
-  for (const auto& c : study.conditions) names.insert(c.name);
-  for (auto& r : all) {
-    if (names.count(r.condition) == 0 || r.trial < 0 || r.trial >= study.trials ||
-        !sim::experiment::shardOwns(r.trial, shard, shards) ||
-        r.seed != sim::experiment::trialSeed(study.seed, r.condition, r.trial)) {
-      throw std::runtime_error((dir / "trials.jsonl").string() + ": trial " + r.condition + " #" +
-                               std::to_string(r.trial) +
-                               " does not belong to this study (was the study file changed?)");
+// The study as asked, and its folder once open: a resumed study runs as it was first asked to,
+// with the file, trial count and shard of its study.json.
+struct PreparedStudy {
+  StudyOptions asked;
+  sim::spec::StudySpec study;
+  int shard = 0;
+  int shards = 1;
+  std::optional<sim::experiment::StudyFolder> folder;  // open at once when resuming
+  std::vector<sim::experiment::TrialRecord> previous;  // finished before a resume
+};
+
+// Reads what the study is to be; nothing after one line on `errors`.
+std::optional<PreparedStudy> prepareStudy(const StudyOptions& options, std::ostream& errors) {
+  PreparedStudy p;
+  p.asked = options;
+  const bool resuming = !options.resume_dir.empty();
+  if (resuming) {
+    try {
+      p.folder.emplace(sim::experiment::StudyFolder::resume(options.resume_dir));
+      const auto& before = p.folder->description();
+      p.asked.study_file = before.study_file;
+      p.asked.trials = before.trials;
+      p.asked.shard = before.shard;
+      p.asked.out_dir = options.resume_dir;
+    } catch (const std::exception& e) {
+      errors << "corridor-sim: --resume: " << e.what() << '\n';
+      return std::nullopt;
     }
-    unique[{r.condition, r.trial}] = std::move(r);  // the journal repeats what trials.jsonl has
+  } else if (p.asked.study_file.empty() || p.asked.out_dir.empty()) {
+    errors << "corridor-sim: study: give a STUDY file and --out DIR, or --resume DIR\n";
+    return std::nullopt;
   }
-  std::vector<sim::experiment::TrialRecord> records;
-  for (auto& [key, r] : unique) records.push_back(std::move(r));
-  std::vector<std::string> order;
-  for (const auto& c : study.conditions) order.push_back(c.name);
-  return sim::experiment::mergeTrials({records}, order);
+  try {
+    std::tie(p.shard, p.shards) = sim::experiment::parseShard(p.asked.shard);
+  } catch (const std::invalid_argument& e) {
+    errors << "corridor-sim: " << e.what() << '\n';
+    return std::nullopt;
+  }
+  try {
+    p.study = sim::spec::loadStudySpec(p.asked.study_file);
+  } catch (const sim::spec::SpecError& e) {
+    errors << e.what() << '\n';
+    return std::nullopt;
+  }
+  if (p.asked.trials > 0) p.study.trials = p.asked.trials;
+  return p;
+}
+
+// The trials the study's shard owns that are still to run.
+int trialsToRun(const PreparedStudy& p) {
+  int owned = 0;
+  for (int i = 0; i < p.study.trials; ++i)
+    owned += sim::experiment::shardOwns(i, p.shard, p.shards) ? 1 : 0;
+  return owned * static_cast<int>(p.study.conditions.size()) - static_cast<int>(p.previous.size());
+}
+
+// Runs the missing trials, appending each to the folder's journal and to `timing`'s trials.
+std::vector<sim::experiment::TrialRecord> runMissingTrials(const PreparedStudy& p,
+                                                           sim::experiment::StudyFolder& folder,
+                                                           int threads, bool terminal,
+                                                           nlohmann::ordered_json& timing,
+                                                           std::ostream& errors) {
+  std::set<std::pair<std::string, int>> done;
+  for (const auto& r : p.previous) done.insert({r.condition, r.trial});
+  nlohmann::ordered_json per_trial = nlohmann::ordered_json::array();
+  StudyProgress progress(trialsToRun(p), errors, terminal);
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed_s = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  sim::experiment::StudyRunOptions run;
+  run.threads = threads;
+  run.shard = p.shard;
+  run.shards = p.shards;
+  run.skip = [&](const std::string& condition, int index) {
+    return done.count({condition, index}) != 0;
+  };
+  run.stop = &g_stop_requested;
+  run.progress = [&](const sim::experiment::TrialRecord& r, double seconds) {
+    folder.append(r);
+    progress.trialDone(r, elapsed_s());
+    per_trial.push_back(
+        {{"condition", r.condition}, {"trial", r.trial}, {"wall_s", seconds}, {"sim_s", r.time_s}});
+  };
+  std::vector<sim::experiment::TrialRecord> fresh;
+  {
+    const StopOnSignal stop_on_signal;
+    fresh = sim::experiment::runStudy(p.study, run);
+  }
+  progress.finish();
+  timing["total_wall_s"] = elapsed_s();
+  timing["trials"] = per_trial;
+  return fresh;
+}
+
+// The pictures of a study's results, drawn into `dir`, and the report's lines linking them: the
+// sweep plot (for a sweep) and one top view per condition. A top view that cannot be drawn is
+// one line on `errors` and no pictures but the plot.
+std::vector<std::string> drawStudyPictures(const std::filesystem::path& dir,
+                                           const sim::experiment::StudyDescription& description,
+                                           const sim::spec::StudySpec* study,
+                                           const std::vector<sim::experiment::TrialRecord>& records,
+                                           std::vector<std::string>& pictures,
+                                           const std::string& command, std::ostream& errors) {
+  std::vector<std::string> lines;
+  // A shard that owns no trial of any condition has no point to draw.
+  const auto points =
+      sim::render::sweepPoints(sim::experiment::summariseStudy(description, records));
+  const bool plot = !description.sweep_axis.empty() && !points.empty();
+  if (plot) {
+    sim::render::drawSweepPlot(points, description.name + ": success rate", description.sweep_axis)
+        .writePng((dir / "sweep.png").string());
+    lines.push_back("![success rate against " + description.sweep_axis + "](sweep.png)");
+  }
+  if (study == nullptr) return lines;
+  try {
+    auto top_views = drawTopViews(dir, *study, records, pictures);
+    if (plot) lines.push_back("");
+    lines.insert(lines.end(), top_views.begin(), top_views.end());
+  } catch (const std::exception& e) {
+    errors << "corridor-sim: " << command << e.what() << '\n';
+    pictures.clear();
+  }
+  return lines;
 }
 
 }  // namespace
 
 int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream& errors) {
-  // A resumed study runs as it was first asked to: its file, trial count and shard are in
-  // study.json.
-  StudyOptions asked = options;
-  const bool resuming = !options.resume_dir.empty();
+  auto prepared = prepareStudy(options, errors);
+  if (!prepared) return 2;
+  PreparedStudy& p = *prepared;
+  const bool resuming = p.folder.has_value();
+  const std::filesystem::path dir(p.asked.out_dir);
   if (resuming) {
     try {
-      const StudyMeta before =
-          readMeta((std::filesystem::path(options.resume_dir) / "study.json").string());
-      if (before.shard == "merged" || before.study_file.empty()) {
-        errors << "corridor-sim: --resume " << options.resume_dir
-               << ": this folder was merged from shards; resume each shard's folder instead\n";
-        return 2;
-      }
-      const std::string here = arithmeticClassOf(buildIdentityJson());
-      if (arithmeticClassOf(before.build) != here) {
-        errors << "corridor-sim: --resume " << options.resume_dir
-               << ": its trials were computed in "
-               << "the arithmetic class " << arithmeticClassOf(before.build)
-               << ", this machine's is " << here << "; the rest would not be the same study\n";
-        return 2;
-      }
-      asked.study_file = before.study_file;
-      asked.trials = before.trials;
-      asked.shard = before.shard;
-      asked.out_dir = options.resume_dir;
+      p.previous = p.folder->finishedTrials(p.study, out);
     } catch (const std::exception& e) {
       errors << "corridor-sim: --resume: " << e.what() << '\n';
       return 2;
     }
-  } else if (asked.study_file.empty() || asked.out_dir.empty()) {
-    errors << "corridor-sim: study: give a STUDY file and --out DIR, or --resume DIR\n";
-    return 2;
-  }
-  int shard = 0, shards = 1;
-  try {
-    std::tie(shard, shards) = sim::experiment::parseShard(asked.shard);
-  } catch (const std::invalid_argument& e) {
-    errors << "corridor-sim: " << e.what() << '\n';
-    return 2;
-  }
-  sim::spec::StudySpec study;
-  try {
-    study = sim::spec::loadStudySpec(asked.study_file);
-  } catch (const sim::spec::SpecError& e) {
-    errors << e.what() << '\n';
-    return 2;
-  }
-  if (asked.trials > 0) study.trials = asked.trials;
-  const std::filesystem::path dir(asked.out_dir);
-  std::vector<sim::experiment::TrialRecord> previous;
-  if (resuming) {
-    try {
-      previous = finishedTrials(dir, study, shard, shards, out);
-    } catch (const std::exception& e) {
-      errors << "corridor-sim: --resume: " << e.what() << '\n';
-      return 2;
-    }
-  } else if (!makeResultFolder(asked.out_dir, options.overwrite, errors)) {
+  } else if (!makeResultFolder(p.asked.out_dir, options.overwrite, errors)) {
     return 2;
   }
   const int threads = options.threads > 0
                           ? options.threads
                           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-
-  StudyMeta meta;
-  meta.name = study.name;
-  for (const auto& c : study.conditions) {
-    meta.conditions.push_back(c.name);
-    if (c.paper.successes >= 0) meta.paper[c.name] = c.paper;
-    if (c.sweep_value) meta.sweep_values[c.name] = *c.sweep_value;
-  }
-  meta.sweep_axis = study.sweep_axis;
-  meta.study_file = std::filesystem::absolute(asked.study_file).lexically_normal().string();
-  meta.trials = study.trials;
-  meta.shard = std::to_string(shard) + "/" + std::to_string(shards);
-  meta.build = buildIdentityJson();
-  std::set<std::pair<std::string, int>> done;
-  for (const auto& r : previous) done.insert({r.condition, r.trial});
-
-  int total = 0;
-  for (int i = 0; i < study.trials; ++i)
-    total += sim::experiment::shardOwns(i, shard, shards) ? 1 : 0;
-  total *= static_cast<int>(study.conditions.size());
-  total -= static_cast<int>(previous.size());
+  const int total = trialsToRun(p);
   if (resuming)
-    out << "resuming " << study.name << ": " << previous.size() << " trials done, " << total
+    out << "resuming " << p.study.name << ": " << p.previous.size() << " trials done, " << total
         << " to run\n";
-
   nlohmann::ordered_json timing;
-  timing["build"] = buildIdentityJson();
+  timing["build"] = sim::experiment::buildIdentityJson();
   timing["threads"] = threads;
   timing["resumed"] = resuming;
-  nlohmann::ordered_json per_trial = nlohmann::ordered_json::array();
   std::vector<sim::experiment::TrialRecord> fresh;
   try {
-    // study.json first, so that a run killed at any moment can be resumed.
-    sim::experiment::writeFileAtomically((dir / "study.json").string(), metaJson(meta));
-    std::ofstream journal(dir / kJournal,
-                          resuming ? std::ios::binary | std::ios::app : std::ios::binary);
-    if (!journal) throw std::runtime_error((dir / kJournal).string() + ": cannot write");
-    StudyProgress progress(total, errors, options.progress_on_terminal);
-    const auto start = std::chrono::steady_clock::now();
-    const auto elapsed_s = [&] {
-      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    };
-    sim::experiment::StudyRunOptions run;
-    run.threads = threads;
-    run.shard = shard;
-    run.shards = shards;
-    run.skip = [&](const std::string& condition, int index) {
-      return done.count({condition, index}) != 0;
-    };
-    run.stop = &g_stop_requested;
-    run.progress = [&](const sim::experiment::TrialRecord& r, double seconds) {
-      sim::experiment::appendTrialLine(journal, r);
-      progress.trialDone(r, elapsed_s());
-      per_trial.push_back({{"condition", r.condition},
-                           {"trial", r.trial},
-                           {"wall_s", seconds},
-                           {"sim_s", r.time_s}});
-    };
-    {
-      const StopOnSignal stop_on_signal;
-      fresh = sim::experiment::runStudy(study, run);
+    if (!resuming) {
+      p.folder.emplace(sim::experiment::StudyFolder::create(
+          dir, sim::experiment::describeStudy(p.study, p.asked.study_file, p.shard, p.shards)));
     }
-    progress.finish();
-    timing["total_wall_s"] = elapsed_s();
+    fresh = runMissingTrials(p, *p.folder, threads, options.progress_on_terminal, timing, errors);
   } catch (const std::exception& e) {
     errors << "corridor-sim: study: " << e.what() << '\n';
     return 2;
   }
-  timing["trials"] = per_trial;
-
-  std::vector<std::string> order(meta.conditions);
-  const auto records = sim::experiment::mergeTrials({previous, fresh}, order);
-  // One top view per condition, linked from the report.
-  std::vector<std::string> report_extra;
+  const auto& description = p.folder->description();
+  const auto records = sim::experiment::mergeTrials({p.previous, fresh}, description.conditions);
   std::vector<std::string> pictures;
-  try {
-    report_extra = drawTopViews(dir, study, records, pictures);
-  } catch (const std::runtime_error& e) {
-    errors << "corridor-sim: study: cannot draw the top views: " << e.what() << '\n';
-    report_extra.clear();
-    pictures.clear();
-  }
-  writeResults(dir, meta, records, report_extra);
+  const auto report_lines = drawStudyPictures(dir, description, &p.study, records, pictures,
+                                              "study: cannot draw the top views: ", errors);
+  p.folder->finish(records, report_lines);
   sim::experiment::writeFileAtomically((dir / "timing.json").string(), timing.dump(2) + "\n");
-  std::filesystem::remove(dir / kJournal);  // trials.jsonl now holds every finished trial
   int successes = 0;
   for (const auto& r : records) successes += r.outcome == "success" ? 1 : 0;
-  out << study.name << ": " << successes << " of " << records.size() << " trials succeeded\n";
+  out << p.study.name << ": " << successes << " of " << records.size() << " trials succeeded\n";
   out << "wrote trials.jsonl, summary.csv, report.md, study.json, timing.json";
-  if (!study.sweep_axis.empty()) out << ", sweep.png";
+  if (!p.study.sweep_axis.empty()) out << ", sweep.png";
   for (const auto& file : pictures) out << ", " << file;
-  out << " in " << asked.out_dir << '\n';
+  out << " in " << p.asked.out_dir << '\n';
   if (g_stop_requested.load()) {
     out << "stopped before the end: " << records.size() << " of "
         << records.size() + static_cast<std::size_t>(total) - fresh.size()
-        << " trials done; finish with: corridor-sim study --resume " << asked.out_dir << '\n';
+        << " trials done; finish with: corridor-sim study --resume " << p.asked.out_dir << '\n';
     return 128 + g_stop_signal.load();
   }
-  return pictures.size() == study.conditions.size() ? 0 : 2;
+  return pictures.size() == p.study.conditions.size() ? 0 : 2;
 }
 
 int runMergeCommand(const std::vector<std::string>& shard_dirs, const std::string& out_dir,
                     bool overwrite, std::ostream& out, std::ostream& errors) {
   try {
-    StudyMeta meta;
-    std::vector<std::vector<sim::experiment::TrialRecord>> shards;
-    for (std::size_t i = 0; i < shard_dirs.size(); ++i) {
-      const std::filesystem::path dir(shard_dirs[i]);
-      const StudyMeta m = readMeta((dir / "study.json").string());
-      if (i == 0) {
-        meta = m;
-        meta.shard = "merged";
-      } else if (m.name != meta.name || m.conditions != meta.conditions ||
-                 m.sweep_axis != meta.sweep_axis || m.sweep_values != meta.sweep_values) {
-        errors << shard_dirs[i] << ": comes from another study than " << shard_dirs[0] << '\n';
-        return 2;
-      } else if (arithmeticClassOf(m.build) != arithmeticClassOf(meta.build)) {
-        errors << "corridor-sim: merge: " << shard_dirs[i] << ": computed in the arithmetic class "
-               << arithmeticClassOf(m.build) << ", " << shard_dirs[0] << " in "
-               << arithmeticClassOf(meta.build) << "; their trials are not of one study\n";
-        return 2;
-      }
-      shards.push_back(sim::experiment::readTrialsJsonl((dir / "trials.jsonl").string()));
-    }
-    const auto merged = sim::experiment::mergeTrials(shards, meta.conditions);
+    const auto merged = sim::experiment::readShards({shard_dirs.begin(), shard_dirs.end()});
     if (!makeResultFolder(out_dir, overwrite, errors)) return 2;
     // The shards' top views each hold their own trials: draw them again over all of them, when
     // the study file is still where it was run from.
-    std::vector<std::string> report_extra;
-    std::vector<std::string> pictures;
-    if (!meta.study_file.empty()) {
+    std::optional<sim::spec::StudySpec> study;
+    if (!merged.description.study_file.empty()) {
       try {
-        sim::spec::StudySpec study = sim::spec::loadStudySpec(meta.study_file);
-        if (meta.trials > 0) study.trials = meta.trials;
-        report_extra = drawTopViews(std::filesystem::path(out_dir), study, merged, pictures);
+        study = sim::spec::loadStudySpec(merged.description.study_file);
+        if (merged.description.trials > 0) study->trials = merged.description.trials;
       } catch (const std::exception& e) {
         errors << "corridor-sim: merge: no top views: " << e.what() << '\n';
-        report_extra.clear();
-        pictures.clear();
       }
     }
-    writeResults(std::filesystem::path(out_dir), meta, merged, report_extra);
-    out << "merged " << merged.size() << " trials from " << shard_dirs.size() << " folders into "
-        << out_dir << (pictures.empty() ? "" : " with top views") << '\n';
+    std::vector<std::string> pictures;
+    const auto report_lines =
+        drawStudyPictures(out_dir, merged.description, study ? &*study : nullptr, merged.trials,
+                          pictures, "merge: no top views: ", errors);
+    sim::experiment::writeStudyResults(out_dir, merged.description, merged.trials, report_lines);
+    out << "merged " << merged.trials.size() << " trials from " << shard_dirs.size()
+        << " folders into " << out_dir << (pictures.empty() ? "" : " with top views") << '\n';
     return 0;
   } catch (const std::exception& e) {
     errors << "corridor-sim: merge: " << e.what() << '\n';

@@ -2,9 +2,11 @@
 # merging of shards, statistics and reports, and the identity of the build that ran them.
 add_library(corridor_experiment
   build_identity.cpp
+  build_identity_json.cpp
   proportion_statistics.cpp
   study.cpp
   study_merge.cpp
+  study_folder.cpp
   study_report.cpp
   trial.cpp
   trial_record_json.cpp
@@ -12,8 +14,8 @@ add_library(corridor_experiment
 target_include_directories(corridor_experiment PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(corridor_experiment
   PUBLIC corridor_casting corridor_physics corridor_spec corridor_io corridor_geometry
-         corridor_sensors corridor_nav Eigen3::Eigen
-  PRIVATE nlohmann_json::nlohmann_json corridor_warnings)
+         corridor_sensors corridor_nav Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE corridor_warnings)
 # The commit the binary is built from, looked up at every build (cheap) rather than at configure
 # time, which would go stale with the next commit.
 add_custom_target(corridor_build_commit

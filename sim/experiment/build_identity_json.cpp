@@ -1,11 +1,11 @@
-#include "tools/build_identity_json.h"
+#include "sim/experiment/build_identity_json.h"
 
 #include "sim/experiment/build_identity.h"
 
-namespace corridor::tools {
+namespace corridor::sim::experiment {
 
 nlohmann::ordered_json buildIdentityJson() {
-  const sim::experiment::BuildIdentity& b = sim::experiment::buildIdentity();
+  const BuildIdentity& b = buildIdentity();
   nlohmann::ordered_json j;
   j["commit"] = b.commit;
   j["compiler"] = b.compiler;
@@ -21,4 +21,4 @@ std::string arithmeticClassOf(const nlohmann::ordered_json& build) {
   return build.at("arithmetic_class").get<std::string>();
 }
 
-}  // namespace corridor::tools
+}  // namespace corridor::sim::experiment

@@ -3,9 +3,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-namespace corridor::tools {
+namespace corridor::sim::experiment {
 
-/// This process's sim::buildIdentity() as the "build" object of study.json, trial.json and
+/// This process's buildIdentity() as the "build" object of study.json, trial.json and
 /// timing.json.
 nlohmann::ordered_json buildIdentityJson();
 
@@ -13,4 +13,4 @@ nlohmann::ordered_json buildIdentityJson();
 /// builds were recorded.
 std::string arithmeticClassOf(const nlohmann::ordered_json& build);
 
-}  // namespace corridor::tools
+}  // namespace corridor::sim::experiment
