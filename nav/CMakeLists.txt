@@ -19,6 +19,7 @@ add_library(corridor_nav
   nearness_diagram.cpp
   occupancy_grid.cpp
   perception.cpp
+  param_fields.cpp
   perception_params.cpp
   perception_status.cpp
   plane_segmentation.cpp

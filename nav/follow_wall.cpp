@@ -2,16 +2,9 @@
 
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
-#include <string>
 
 namespace corridor::nav {
 namespace {
-
-[[noreturn]] void fail(const char* field, double value, const char* rule) {
-  throw std::invalid_argument(std::string("FollowWallParams.") + field + ": " + rule + ", got " +
-                              std::to_string(value));
-}
 
 // A line of Eq. 4 in the paper's ground frame, written lateral = m * forward + c so that the
 // parallel case is m = 0 (the paper's k = 1/m = infinity) instead of a division by zero.
@@ -38,32 +31,7 @@ bool isPerpendicular(const SkirtingLine& line, const FollowWallParams& params) {
 
 }  // namespace
 
-void FollowWallParams::validate() const {
-  if (!(std::isfinite(corridor_width_m) && corridor_width_m > 0.0)) {
-    fail("corridor_width_m", corridor_width_m, "must be > 0");
-  }
-  if (!(std::isfinite(robot_half_width_m) && robot_half_width_m >= 0.0)) {
-    fail("robot_half_width_m", robot_half_width_m, "must be >= 0");
-  }
-  if (!(std::isfinite(target_distance_m) && target_distance_m >= 0.0 &&
-        target_distance_m + robot_half_width_m < corridor_width_m)) {
-    fail("target_distance_m", target_distance_m,
-         "must be >= 0 with target_distance_m + robot_half_width_m < corridor_width_m");
-  }
-  if (!(std::isfinite(look_ahead_m) && look_ahead_m > 0.0)) {
-    fail("look_ahead_m", look_ahead_m, "must be > 0");
-  }
-  if (!(std::isfinite(parallel_slope) && parallel_slope >= 0.0 && parallel_slope < 1.0)) {
-    fail("parallel_slope", parallel_slope, "must lie within [0, 1)");
-  }
-  if (!(std::isfinite(perpendicular_angle_rad) && perpendicular_angle_rad > std::numbers::pi / 4 &&
-        perpendicular_angle_rad <= std::numbers::pi / 2)) {
-    fail("perpendicular_angle_rad", perpendicular_angle_rad, "must lie within (pi/4, pi/2]");
-  }
-  if (!(std::isfinite(lost_walls_timeout_s) && lost_walls_timeout_s >= 0.0)) {
-    fail("lost_walls_timeout_s", lost_walls_timeout_s, "must be >= 0");
-  }
-}
+void FollowWallParams::validate() const { checkFields(*this, "FollowWallParams"); }
 
 std::string_view name(FollowWallStatus status) {
   switch (status) {

@@ -1,13 +1,19 @@
 #pragma once
 
+#include <numbers>
 #include <string_view>
 
 #include <Eigen/Core>
 
+#include "nav/param_fields.h"
 #include "nav/pose2.h"
 #include "nav/skirting_line.h"
 
 namespace corridor::nav {
+
+/// The names files give the walls.
+inline constexpr Choice<WallSide> kWallSideChoices[] = {{"left", WallSide::kLeft},
+                                                        {"right", WallSide::kRight}};
 
 /// Parameters of the follow-wall behaviour of Section IV.A, with the paper's values.
 struct FollowWallParams {
@@ -30,8 +36,27 @@ struct FollowWallParams {
   /// With no wall seen, the last goal (moved by odometry) is kept this long, then lost_walls.
   double lost_walls_timeout_s = 2.0;
 
-  /// Throws std::invalid_argument naming the field and the bad value.
+  /// Throws std::invalid_argument naming the field, its rule and the bad value.
   void validate() const;
+
+  /// The field list (see nav/param_fields.h): keys as a scenario's `follow_wall` mapping.
+  template <class Self, class V>
+  requires FieldsOf<Self, FollowWallParams>
+  static void fields(Self& self, V& v) {
+    v.choice("side", self.side, kWallSideChoices);
+    v.number("target_distance_m", self.target_distance_m, Unit::kMetres, Bounds::atLeast(0.0));
+    v.number("robot_half_width_m", self.robot_half_width_m, Unit::kMetres, Bounds::atLeast(0.0),
+             Access::kCodeOnly);  // the robot's, from its footprint
+    v.number("corridor_width_m", self.corridor_width_m, Unit::kMetres, Bounds::above(0.0));
+    v.number("look_ahead_m", self.look_ahead_m, Unit::kMetres, Bounds::above(0.0));
+    v.number("parallel_slope", self.parallel_slope, Unit::kNone, Bounds::open(0.0, 1.0));
+    v.number("perpendicular_angle_deg", self.perpendicular_angle_rad, Unit::kRadians,
+             Bounds::openClosed(std::numbers::pi / 4, std::numbers::pi / 2));
+    v.number("lost_walls_timeout_s", self.lost_walls_timeout_s, Unit::kSeconds, Bounds::above(0.0));
+    v.check("target_distance_m", self.target_distance_m,
+            self.target_distance_m + self.robot_half_width_m < self.corridor_width_m,
+            "plus the robot's half width must be < corridor_width_m");
+  }
 };
 
 /// How the follow-wall behaviour found its goal this frame (an expected outcome, not an error).

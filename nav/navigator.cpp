@@ -1,8 +1,6 @@
 #include "nav/navigator.h"
 
 #include <cmath>
-#include <stdexcept>
-#include <string>
 
 namespace corridor::nav {
 namespace {
@@ -15,18 +13,7 @@ NavigatorParams normalised(NavigatorParams params) {
 
 }  // namespace
 
-void NavigatorParams::validate() const {
-  perception.validate();
-  follow_wall.validate();
-  nd.validate();
-  velocity.validate();
-  if (!(std::isfinite(no_valley_turn_fraction) && no_valley_turn_fraction >= 0.0 &&
-        no_valley_turn_fraction <= 1.0)) {
-    throw std::invalid_argument(
-        "NavigatorParams.no_valley_turn_fraction: must lie within [0, 1], got " +
-        std::to_string(no_valley_turn_fraction));
-  }
-}
+void NavigatorParams::validate() const { checkFields(*this, "NavigatorParams"); }
 
 std::string_view name(NavStatus status) {
   switch (status) {

@@ -7,6 +7,7 @@
 #include "nav/follow_wall.h"
 #include "nav/nearness_diagram.h"
 #include "nav/occupancy_grid.h"
+#include "nav/param_fields.h"
 #include "nav/perception.h"
 #include "nav/perception_params.h"
 #include "nav/perception_status.h"
@@ -29,8 +30,20 @@ struct NavigatorParams {
   /// With no navigable region, turn in place towards the goal at this fraction of w_max.
   double no_valley_turn_fraction = 0.5;
 
-  /// Throws std::invalid_argument naming the field and the bad value (of any part).
+  /// Throws std::invalid_argument naming the field, its rule and the bad value (of any part).
   void validate() const;
+  /// The field list (see nav/param_fields.h): keys as a scenario's `navigation` mapping.
+  template <class Self, class V>
+  requires FieldsOf<Self, NavigatorParams>
+  static void fields(Self& self, V& v) {
+    v.group("perception", self.perception);
+    v.group("follow_wall", self.follow_wall);
+    v.group("nd", self.nd);
+    v.group("velocity", self.velocity);
+    v.flag("stop_when_lost", self.stop_when_lost);
+    v.number("no_valley_turn_fraction", self.no_valley_turn_fraction, Unit::kNone,
+             Bounds::closed(0.0, 1.0));
+  }
 };
 
 /// Why the navigator commanded what it did this frame.

@@ -4,8 +4,6 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <stdexcept>
-#include <string>
 
 #include "nav/pose2.h"
 
@@ -14,22 +12,9 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-[[noreturn]] void fail(const char* type, const char* field, double value, const char* rule) {
-  throw std::invalid_argument(std::string(type) + "." + field + ": " + rule + ", got " +
-                              std::to_string(value));
-}
-
 }  // namespace
 
-void RobotFootprint::validate() const {
-  if (!(std::isfinite(front_m) && front_m > 0.0))
-    fail("RobotFootprint", "front_m", front_m, "must be > 0");
-  if (!(std::isfinite(rear_m) && rear_m > 0.0))
-    fail("RobotFootprint", "rear_m", rear_m, "must be > 0");
-  if (!(std::isfinite(half_width_m) && half_width_m > 0.0)) {
-    fail("RobotFootprint", "half_width_m", half_width_m, "must be > 0");
-  }
-}
+void RobotFootprint::validate() const { checkFields(*this, "RobotFootprint"); }
 
 double RobotFootprint::boundaryDistance(double bearing_rad) const {
   const double c = std::cos(bearing_rad);
@@ -40,27 +25,7 @@ double RobotFootprint::boundaryDistance(double bearing_rad) const {
   return std::min(along, across);
 }
 
-void NdParams::validate() const {
-  if (!(sectors >= 8 && sectors <= 3600 && sectors % 2 == 0)) {
-    fail("NdParams", "sectors", sectors, "must be even and within [8, 3600]");
-  }
-  if (!(std::isfinite(max_range_m) && max_range_m > 0.0)) {
-    fail("NdParams", "max_range_m", max_range_m, "must be > 0");
-  }
-  if (!(std::isfinite(security_distance_m) && security_distance_m > 0.0 &&
-        security_distance_m < max_range_m)) {
-    fail("NdParams", "security_distance_m", security_distance_m,
-         "must lie within (0, max_range_m)");
-  }
-  if (!(std::isfinite(wide_valley_fraction) && wide_valley_fraction > 0.0 &&
-        wide_valley_fraction < 1.0)) {
-    fail("NdParams", "wide_valley_fraction", wide_valley_fraction, "must lie within (0, 1)");
-  }
-  if (!(std::isfinite(discontinuity_m) && discontinuity_m >= 0.0)) {
-    fail("NdParams", "discontinuity_m", discontinuity_m, "must be >= 0 (0: the robot width)");
-  }
-  footprint.validate();
-}
+void NdParams::validate() const { checkFields(*this, "NdParams"); }
 
 std::string_view name(NdSituation situation) {
   switch (situation) {

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "nav/occupancy_grid.h"
+#include "nav/param_fields.h"
 
 namespace corridor::nav {
 
@@ -16,8 +17,16 @@ struct RobotFootprint {
   double rear_m = 0.313;         ///< from the origin to the rear
   double half_width_m = 0.2525;  ///< from the origin to either side
 
-  /// Throws std::invalid_argument naming the field and the bad value.
+  /// Throws std::invalid_argument naming the field, its rule and the bad value.
   void validate() const;
+  /// The field list (see nav/param_fields.h). Scenarios take the footprint from the robot file.
+  template <class Self, class V>
+  requires FieldsOf<Self, RobotFootprint>
+  static void fields(Self& self, V& v) {
+    v.number("front_m", self.front_m, Unit::kMetres, Bounds::above(0.0));
+    v.number("rear_m", self.rear_m, Unit::kMetres, Bounds::above(0.0));
+    v.number("half_width_m", self.half_width_m, Unit::kMetres, Bounds::above(0.0));
+  }
   /// Distance from the origin to the rectangle's perimeter along `bearing_rad`.
   [[nodiscard]] double boundaryDistance(double bearing_rad) const;
   /// Robot width, 2 * half_width_m.
@@ -39,8 +48,24 @@ struct NdParams {
   double discontinuity_m = 0.0;
   RobotFootprint footprint;
 
-  /// Throws std::invalid_argument naming the field and the bad value.
+  /// Throws std::invalid_argument naming the field, its rule and the bad value.
   void validate() const;
+  /// The field list (see nav/param_fields.h): keys as a scenario's `nd` mapping.
+  template <class Self, class V>
+  requires FieldsOf<Self, NdParams>
+  static void fields(Self& self, V& v) {
+    v.number("sectors", self.sectors, Unit::kNone, Bounds::closed(8, 3600));
+    v.number("max_range_m", self.max_range_m, Unit::kMetres, Bounds::above(0.0));
+    v.number("security_distance_m", self.security_distance_m, Unit::kMetres, Bounds::above(0.0));
+    v.number("wide_valley_fraction", self.wide_valley_fraction, Unit::kNone,
+             Bounds::open(0.0, 1.0));
+    v.number("discontinuity_m", self.discontinuity_m, Unit::kMetres, Bounds::atLeast(0.0));
+    v.group("footprint", self.footprint, Access::kCodeOnly);  // the robot's
+    // An even count, so that the heading splits the sectors into equal left and right halves.
+    v.check("sectors", self.sectors, self.sectors % 2 == 0, "must be even");
+    v.check("security_distance_m", self.security_distance_m,
+            self.security_distance_m < self.max_range_m, "must be < max_range_m");
+  }
   /// The discontinuity threshold actually used.
   [[nodiscard]] double discontinuityThreshold() const {
     return discontinuity_m > 0.0 ? discontinuity_m : footprint.width();

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
-#include <string>
 
 namespace corridor::nav {
 namespace {
@@ -12,37 +10,9 @@ constexpr std::uint8_t kNoEvidence = 0;
 constexpr std::uint8_t kFree = 1;
 constexpr std::uint8_t kObstacle = 2;
 
-[[noreturn]] void fail(const char* field, double value, const char* rule) {
-  throw std::invalid_argument(std::string("OccupancyGridParams.") + field + ": " + rule + ", got " +
-                              std::to_string(value));
-}
-
 }  // namespace
 
-void OccupancyGridParams::validate() const {
-  if (!(std::isfinite(cell_m) && cell_m >= 0.005 && cell_m <= 1.0)) {
-    fail("cell_m", cell_m, "must lie within [0.005, 1] m");
-  }
-  if (!(std::isfinite(size_m) && size_m >= 2.0 * cell_m && size_m / cell_m <= 4096.0)) {
-    fail("size_m", size_m, "must hold 2 to 4096 cells per side");
-  }
-  if (!(std::isfinite(log_odds_hit) && log_odds_hit > 0.0f)) {
-    fail("log_odds_hit", log_odds_hit, "must be > 0");
-  }
-  if (!(std::isfinite(log_odds_miss) && log_odds_miss < 0.0f)) {
-    fail("log_odds_miss", log_odds_miss, "must be < 0");
-  }
-  if (!(std::isfinite(log_odds_min) && log_odds_min < 0.0f)) {
-    fail("log_odds_min", log_odds_min, "must be < 0");
-  }
-  if (!(std::isfinite(log_odds_max) && log_odds_max > 0.0f)) {
-    fail("log_odds_max", log_odds_max, "must be > 0");
-  }
-  if (!(std::isfinite(occupied_log_odds) && occupied_log_odds >= log_odds_min &&
-        occupied_log_odds < log_odds_max)) {
-    fail("occupied_log_odds", occupied_log_odds, "must lie within [log_odds_min, log_odds_max)");
-  }
-}
+void OccupancyGridParams::validate() const { checkFields(*this, "OccupancyGridParams"); }
 
 OccupancyGrid::OccupancyGrid(const OccupancyGridParams& params) : params_(params) {
   params_.validate();

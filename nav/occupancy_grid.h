@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include "nav/param_fields.h"
 #include "nav/pose2.h"
 
 namespace corridor::nav {
@@ -19,8 +20,28 @@ struct OccupancyGridParams {
   float log_odds_max = 3.5f;       ///< clamp
   float occupied_log_odds = 0.5f;  ///< isOccupied() threshold (probability 0.62)
 
-  /// Throws std::invalid_argument naming the field and the bad value.
+  /// Throws std::invalid_argument naming the field, its rule and the bad value.
   void validate() const;
+  /// The field list (see nav/param_fields.h): keys as a scenario's `perception.grid` mapping.
+  template <class Self, class V>
+  requires FieldsOf<Self, OccupancyGridParams>
+  static void fields(Self& self, V& v) {
+    v.number("size_m", self.size_m, Unit::kMetres, Bounds::above(0.0));
+    v.number("cell_m", self.cell_m, Unit::kMetres, Bounds::closed(0.005, 1.0));
+    v.number("log_odds_hit", self.log_odds_hit, Unit::kNone, Bounds::above(0.0));
+    v.number("log_odds_miss", self.log_odds_miss, Unit::kNone, Bounds::below(0.0));
+    v.number("log_odds_min", self.log_odds_min, Unit::kNone, Bounds::below(0.0));
+    v.number("log_odds_max", self.log_odds_max, Unit::kNone, Bounds::above(0.0));
+    v.number("occupied_log_odds", self.occupied_log_odds, Unit::kNone, Bounds::finite());
+    // The window is a square of whole cells, 2 to 4096 a side.
+    v.check("size_m", self.size_m,
+            self.size_m >= 2.0 * self.cell_m && self.size_m / self.cell_m <= 4096.0,
+            "must hold 2 to 4096 cells of cell_m per side");
+    v.check(
+        "occupied_log_odds", self.occupied_log_odds,
+        self.occupied_log_odds >= self.log_odds_min && self.occupied_log_odds < self.log_odds_max,
+        "must lie in [log_odds_min, log_odds_max)");
+  }
 };
 
 /// A robot-centred probabilistic occupancy grid in log-odds (0 = unknown, > 0 occupied). The

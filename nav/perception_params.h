@@ -3,6 +3,7 @@
 #include <numbers>
 
 #include "nav/occupancy_grid.h"
+#include "nav/param_fields.h"
 #include "nav/skirting_line_detector.h"
 
 namespace corridor::nav {
@@ -46,8 +47,39 @@ struct PerceptionParams {
   double obstacle_max_height_m = 0.5;  ///< robot height: non-floor points up to it are obstacles
   OccupancyGridParams grid;
 
-  /// Throws std::invalid_argument naming the field and the bad value.
+  /// Throws std::invalid_argument naming the field, its rule and the bad value (of any part).
   void validate() const;
+  /// The field list (see nav/param_fields.h): keys as a scenario's `perception` mapping.
+  template <class Self, class V>
+  requires FieldsOf<Self, PerceptionParams>
+  static void fields(Self& self, V& v) {
+    v.number("voxel_leaf_m", self.voxel_leaf_m, Unit::kMetres, Bounds::openClosed(0.0, 1.0));
+    v.number("subsample_stride_px", self.subsample_stride_px, Unit::kPixels, Bounds::closed(0, 64));
+    v.number("min_depth_m", self.min_depth_m, Unit::kMetres, Bounds::above(0.0));
+    v.number("max_depth_m", self.max_depth_m, Unit::kMetres, Bounds::openClosed(0.0, 100.0));
+    v.number("ransac_distance_m", self.ransac_distance_m, Unit::kMetres, Bounds::above(0.0));
+    v.number("ransac_max_iterations", self.ransac_max_iterations, Unit::kNone,
+             Bounds::closed(1, 1e6));
+    v.number("ransac_probability", self.ransac_probability, Unit::kNone, Bounds::open(0.0, 1.0));
+    v.number("floor_normal_tolerance_deg", self.floor_normal_tolerance_rad, Unit::kRadians,
+             Bounds::open(0.0, std::numbers::pi / 4));
+    v.number("floor_height_tolerance_m", self.floor_height_tolerance_m, Unit::kMetres,
+             Bounds::above(0.0));
+    v.number("floor_min_inliers", self.floor_min_inliers, Unit::kNone, Bounds::closed(3, 1e6));
+    v.number("max_planes", self.max_planes, Unit::kNone, Bounds::closed(1, 20));
+    v.number("floor_band_m", self.floor_band_m, Unit::kMetres, Bounds::above(0.0));
+    v.number("boundary_height_fraction", self.boundary_height_fraction, Unit::kNone,
+             Bounds::openClosed(0.0, 1.0));
+    v.group("lines", self.lines);
+    v.number("obstacle_max_height_m", self.obstacle_max_height_m, Unit::kMetres,
+             Bounds::above(0.0));
+    v.group("grid", self.grid);
+    v.check("max_depth_m", self.max_depth_m, self.max_depth_m > self.min_depth_m,
+            "must be > min_depth_m");
+    // Obstacles are the points above the floor band, up to the robot's height.
+    v.check("obstacle_max_height_m", self.obstacle_max_height_m,
+            self.obstacle_max_height_m > self.floor_band_m, "must be > floor_band_m");
+  }
 };
 
 }  // namespace corridor::nav

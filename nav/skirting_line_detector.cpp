@@ -3,16 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
-#include <string>
 
 namespace corridor::nav {
 namespace {
-
-[[noreturn]] void fail(const char* field, double value, const char* rule) {
-  throw std::invalid_argument(std::string("SkirtingLineParams.") + field + ": " + rule + ", got " +
-                              std::to_string(value));
-}
 
 // Wraps a line direction into (-pi/2, pi/2]: a line has no orientation, so pick the one that
 // runs forward.
@@ -24,27 +17,7 @@ double wrapDirection(double angle_rad) {
 
 }  // namespace
 
-void SkirtingLineParams::validate() const {
-  if (n_rho < 2 || n_rho > 100000) fail("n_rho", n_rho, "must lie within [2, 100000]");
-  if (n_theta < 2 || n_theta > 100000) fail("n_theta", n_theta, "must lie within [2, 100000]");
-  if (min_votes < 2) fail("min_votes", min_votes, "must be >= 2");
-  if (!(std::isfinite(inlier_distance_m) && inlier_distance_m > 0.0)) {
-    fail("inlier_distance_m", inlier_distance_m, "must be > 0");
-  }
-  if (refine_iterations < 1) fail("refine_iterations", refine_iterations, "must be >= 1");
-  if (!(std::isfinite(fit_distance_m) && fit_distance_m > 0.0)) {
-    fail("fit_distance_m", fit_distance_m, "must be > 0");
-  }
-  if (!(std::isfinite(foot_max_height_m) && foot_max_height_m > 0.0)) {
-    fail("foot_max_height_m", foot_max_height_m, "must be > 0");
-  }
-  if (min_inliers < 2) fail("min_inliers", min_inliers, "must be >= 2");
-  if (!(std::isfinite(min_length_m) && min_length_m >= 0.0)) {
-    fail("min_length_m", min_length_m, "must be >= 0");
-  }
-  if (confident_inliers < 1) fail("confident_inliers", confident_inliers, "must be >= 1");
-  if (max_candidates < 1) fail("max_candidates", max_candidates, "must be >= 1");
-}
+void SkirtingLineParams::validate() const { checkFields(*this, "SkirtingLineParams"); }
 
 SkirtingLineDetector::SkirtingLineDetector(const SkirtingLineParams& params) : params_(params) {
   params_.validate();

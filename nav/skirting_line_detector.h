@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include "nav/param_fields.h"
 #include "nav/skirting_line.h"
 
 namespace corridor::nav {
@@ -30,8 +31,25 @@ struct SkirtingLineParams {
   int confident_inliers = 80;    ///< inlier count at which confidence saturates
   int max_candidates = 8;        ///< peaks tried per side, strongest first
 
-  /// Throws std::invalid_argument naming the field and the bad value.
+  /// Throws std::invalid_argument naming the field, its rule and the bad value.
   void validate() const;
+  /// The field list (see nav/param_fields.h): keys as a scenario's `perception.lines` mapping.
+  /// The caps on counts keep a file from asking for unbounded work or memory.
+  template <class Self, class V>
+  requires FieldsOf<Self, SkirtingLineParams>
+  static void fields(Self& self, V& v) {
+    v.number("n_rho", self.n_rho, Unit::kNone, Bounds::closed(2, 100000));
+    v.number("n_theta", self.n_theta, Unit::kNone, Bounds::closed(2, 100000));
+    v.number("min_votes", self.min_votes, Unit::kNone, Bounds::closed(2, 1e6));
+    v.number("inlier_distance_m", self.inlier_distance_m, Unit::kMetres, Bounds::above(0.0));
+    v.number("refine_iterations", self.refine_iterations, Unit::kNone, Bounds::closed(1, 100));
+    v.number("foot_max_height_m", self.foot_max_height_m, Unit::kMetres, Bounds::above(0.0));
+    v.number("fit_distance_m", self.fit_distance_m, Unit::kMetres, Bounds::above(0.0));
+    v.number("min_inliers", self.min_inliers, Unit::kNone, Bounds::closed(2, 1e6));
+    v.number("min_length_m", self.min_length_m, Unit::kMetres, Bounds::atLeast(0.0));
+    v.number("confident_inliers", self.confident_inliers, Unit::kNone, Bounds::closed(1, 1e6));
+    v.number("max_candidates", self.max_candidates, Unit::kNone, Bounds::closed(1, 1000));
+  }
 };
 
 /// Finds the left and right wall-floor boundary lines among points near the floor (base frame,

@@ -3,30 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
-#include <string>
 
 namespace corridor::nav {
-namespace {
 
-[[noreturn]] void fail(const char* field, double value, const char* rule) {
-  throw std::invalid_argument(std::string("VelocityParams.") + field + ": " + rule + ", got " +
-                              std::to_string(value));
-}
-
-}  // namespace
-
-void VelocityParams::validate() const {
-  if (!(std::isfinite(max_linear_mps) && max_linear_mps > 0.0)) {
-    fail("max_linear_mps", max_linear_mps, "must be > 0");
-  }
-  if (!(std::isfinite(max_angular_radps) && max_angular_radps > 0.0)) {
-    fail("max_angular_radps", max_angular_radps, "must be > 0");
-  }
-  if (!(std::isfinite(security_distance_m) && security_distance_m > 0.0)) {
-    fail("security_distance_m", security_distance_m, "must be > 0");
-  }
-}
+void VelocityParams::validate() const { checkFields(*this, "VelocityParams"); }
 
 VelocityCommand velocityLaw(const VelocityParams& params, double theta_v_rad, bool low_safety,
                             double nearest_boundary_m) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "nav/param_fields.h"
 #include "nav/velocity_command.h"
 
 namespace corridor::nav {
@@ -11,8 +12,19 @@ struct VelocityParams {
   /// d_s of Eq. 9's low-safety law (the Navigator sets it to the ND's security distance).
   double security_distance_m = 0.25;
 
-  /// Throws std::invalid_argument naming the field and the bad value.
+  /// Throws std::invalid_argument naming the field, its rule and the bad value.
   void validate() const;
+  /// The field list (see nav/param_fields.h): keys as a scenario's `velocity` mapping.
+  template <class Self, class V>
+  requires FieldsOf<Self, VelocityParams>
+  static void fields(Self& self, V& v) {
+    v.number("max_linear_mps", self.max_linear_mps, Unit::kMetresPerSecond, Bounds::above(0.0));
+    // Files have always given w_max under this key in rad/s, as held (no degree conversion).
+    v.number("max_angular_deg_s", self.max_angular_radps, Unit::kRadiansPerSecond,
+             Bounds::above(0.0));
+    v.number("security_distance_m", self.security_distance_m, Unit::kMetres, Bounds::above(0.0),
+             Access::kCodeOnly);  // the ND's d_s
+  }
 };
 
 /// Eqs. 9-10: the command for a direction theta_v in [-pi/2, pi/2] (clipped if outside).

@@ -1,21 +1,10 @@
 #include "nav/wheel_odometry.h"
 
 #include <cmath>
-#include <stdexcept>
-#include <string>
 
 namespace corridor::nav {
 
-void WheelOdometryParams::validate() const {
-  if (!(std::isfinite(wheel_radius_m) && wheel_radius_m > 0.0)) {
-    throw std::invalid_argument("wheel_radius_m: must be a positive number, got " +
-                                std::to_string(wheel_radius_m));
-  }
-  if (!(std::isfinite(track_m) && track_m > 0.0)) {
-    throw std::invalid_argument("track_m: must be a positive number, got " +
-                                std::to_string(track_m));
-  }
-}
+void WheelOdometryParams::validate() const { checkFields(*this, "WheelOdometryParams"); }
 
 WheelOdometry::WheelOdometry(const WheelOdometryParams& params, const Pose2& start)
     : params_(params), pose_(start) {

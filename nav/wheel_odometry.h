@@ -1,5 +1,6 @@
 #pragma once
 
+#include "nav/param_fields.h"
 #include "nav/pose2.h"
 
 namespace corridor::nav {
@@ -11,8 +12,15 @@ struct WheelOdometryParams {
   double wheel_radius_m = 0.0975;
   double track_m = 0.33;
 
-  /// Throws std::invalid_argument naming the field and the bad value.
+  /// Throws std::invalid_argument naming the field, its rule and the bad value.
   void validate() const;
+  /// The field list (see nav/param_fields.h). Scenarios take both from the robot file.
+  template <class Self, class V>
+  requires FieldsOf<Self, WheelOdometryParams>
+  static void fields(Self& self, V& v) {
+    v.number("wheel_radius_m", self.wheel_radius_m, Unit::kMetres, Bounds::above(0.0));
+    v.number("track_m", self.track_m, Unit::kMetres, Bounds::above(0.0));
+  }
 };
 
 /// Dead reckoning from the accumulated angles of the left and right wheels, as a real Pioneer

@@ -5,8 +5,6 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <stdexcept>
-#include <string>
 #include <thread>
 
 #include "sensors/projector_shadows.h"
@@ -48,39 +46,7 @@ void forEachBand(int threads, int height, int strip_rows, Fn&& fn) {
 
 }  // namespace
 
-void KinectParams::validate() const {
-  auto fail = [](const char* field, double value) {
-    throw std::invalid_argument(std::string(field) + ": out of range, got " +
-                                std::to_string(value));
-  };
-  auto positive = [&](const char* field, double value) {
-    if (!(std::isfinite(value) && value > 0.0)) fail(field, value);
-  };
-  positive("rate_hz", rate_hz);
-  positive("disparity_focal_px", disparity_focal_px);
-  positive("disparity_step_px", disparity_step_px);
-  positive("min_depth_m", min_depth_m);
-  if (!(std::isfinite(max_depth_m) && max_depth_m > min_depth_m)) fail("max_depth_m", max_depth_m);
-  if (!(std::isfinite(projector_offset_x_m) && std::abs(projector_offset_x_m) < 1.0)) {
-    fail("projector_offset_x_m", projector_offset_x_m);
-  }
-  if (!(lateral_sigma_vga_px >= 0.0 && lateral_sigma_vga_px < 10.0))
-    fail("lateral_sigma_vga_px", lateral_sigma_vga_px);
-  if (!(grazing_start_deg >= 0.0 && grazing_start_deg < 90.0))
-    fail("grazing_start_deg", grazing_start_deg);
-  positive("grazing_exponent", grazing_exponent);
-  positive("edge_jump_fraction", edge_jump_fraction);
-  if (!(edge_dropout_probability >= 0.0 && edge_dropout_probability <= 1.0)) {
-    fail("edge_dropout_probability", edge_dropout_probability);
-  }
-  positive("projector_irradiance_at_1m_w_m2", projector_irradiance_at_1m_w_m2);
-  positive("sensor_floor_irradiance_w_m2", sensor_floor_irradiance_w_m2);
-  positive("contrast_threshold", contrast_threshold);
-  if (contrast_softness < 1 || contrast_softness > 16) fail("contrast_softness", contrast_softness);
-  if (!(sun_blind_radius_deg >= 0.0 && sun_blind_radius_deg < 90.0))
-    fail("sun_blind_radius_deg", sun_blind_radius_deg);
-  if (threads < 1 || threads > 256) fail("threads", threads);
-}
+void KinectParams::validate() const { nav::checkFields(*this, "KinectParams"); }
 
 Kinect::Kinect(const KinectParams& params, const nav::CameraMount& mount, std::uint64_t seed)
     : params_(params),

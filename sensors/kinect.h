@@ -7,6 +7,7 @@
 
 #include "nav/camera_mount.h"
 #include "nav/depth_frame.h"
+#include "nav/param_fields.h"
 #include "sensors/kinect_frame_stats.h"
 #include "sensors/kinect_intrinsics.h"
 #include "sensors/kinect_pixel_passes.h"
@@ -26,7 +27,25 @@ struct KinectFaults {
   bool edge_dropout = true;            ///< pixels along depth discontinuities lose depth
   bool projector_shadows = true;       ///< points the IR projector cannot light have no depth
   bool light = true;  ///< pattern contrast against ambient and sun, and sun blinding
+
+  /// The field list (see nav/param_fields.h): keys as a scenario's `kinect.faults` mapping.
+  template <class Self, class V>
+  requires nav::FieldsOf<Self, KinectFaults>
+  static void fields(Self& self, V& v) {
+    v.flag("disparity_quantisation", self.disparity_quantisation);
+    v.flag("axial_noise", self.axial_noise);
+    v.flag("lateral_noise", self.lateral_noise);
+    v.flag("range_limits", self.range_limits);
+    v.flag("grazing_dropout", self.grazing_dropout);
+    v.flag("edge_dropout", self.edge_dropout);
+    v.flag("projector_shadows", self.projector_shadows);
+    v.flag("light", self.light);
+  }
 };
+
+/// The names files give the resolutions.
+inline constexpr nav::Choice<KinectResolution> kKinectResolutionChoices[] = {
+    {"vga", KinectResolution::kVga}, {"qvga", KinectResolution::kQvga}};
 
 /// The sensor's constants: the same in every lighting condition.
 struct KinectParams {
@@ -57,9 +76,50 @@ struct KinectParams {
   int threads = 1;  ///< rows split over this many threads; results do not depend on it
   KinectFaults faults;
 
-  /// Throws std::invalid_argument naming the field and the bad value.
+  /// Throws std::invalid_argument naming the field, its rule and the bad value.
   void validate() const;
+  /// The field list (see nav/param_fields.h): keys as a scenario's `kinect` mapping. The model's
+  /// constants are code-only: a scenario picks the resolution, rate, threads, range and faults.
+  template <class Self, class V>
+  requires nav::FieldsOf<Self, KinectParams>
+  static void fields(Self& self, V& v);
 };
+
+template <class Self, class V>
+requires nav::FieldsOf<Self, KinectParams>
+void KinectParams::fields(Self& self, V& v) {
+  using nav::Bounds;
+  using nav::Unit;
+  constexpr auto kCode = nav::Access::kCodeOnly;
+  v.choice("resolution", self.resolution, kKinectResolutionChoices);
+  v.number("rate_hz", self.rate_hz, Unit::kHertz, Bounds::closed(1.0, 120.0));
+  v.number("projector_offset_x_m", self.projector_offset_x_m, Unit::kMetres,
+           Bounds::open(-1.0, 1.0), kCode);
+  v.number("disparity_focal_px", self.disparity_focal_px, Unit::kPixels, Bounds::above(0.0), kCode);
+  v.number("disparity_step_px", self.disparity_step_px, Unit::kPixels, Bounds::above(0.0), kCode);
+  v.number("min_depth_m", self.min_depth_m, Unit::kMetres, Bounds::above(0.0));
+  v.number("max_depth_m", self.max_depth_m, Unit::kMetres, Bounds::above(0.0));
+  v.number("lateral_sigma_vga_px", self.lateral_sigma_vga_px, Unit::kPixels,
+           Bounds::closedOpen(0.0, 10.0), kCode);
+  v.number("grazing_start_deg", self.grazing_start_deg, Unit::kDegrees,
+           Bounds::closedOpen(0.0, 90.0), kCode);
+  v.number("grazing_exponent", self.grazing_exponent, Unit::kNone, Bounds::above(0.0), kCode);
+  v.number("edge_jump_fraction", self.edge_jump_fraction, Unit::kNone, Bounds::above(0.0), kCode);
+  v.number("edge_dropout_probability", self.edge_dropout_probability, Unit::kNone,
+           Bounds::closed(0.0, 1.0), kCode);
+  v.number("projector_irradiance_at_1m_w_m2", self.projector_irradiance_at_1m_w_m2,
+           Unit::kWattsPerSquareMetre, Bounds::above(0.0), kCode);
+  v.number("sensor_floor_irradiance_w_m2", self.sensor_floor_irradiance_w_m2,
+           Unit::kWattsPerSquareMetre, Bounds::above(0.0), kCode);
+  v.number("contrast_threshold", self.contrast_threshold, Unit::kNone, Bounds::above(0.0), kCode);
+  v.number("contrast_softness", self.contrast_softness, Unit::kNone, Bounds::closed(1, 16), kCode);
+  v.number("sun_blind_radius_deg", self.sun_blind_radius_deg, Unit::kDegrees,
+           Bounds::closedOpen(0.0, 90.0), kCode);
+  v.number("threads", self.threads, Unit::kNone, Bounds::closed(1, 64));
+  v.group("faults", self.faults);
+  v.check("max_depth_m", self.max_depth_m, self.max_depth_m > self.min_depth_m,
+          "must be > min_depth_m");
+}
 
 /// The scene-side inputs of the light model, fixed for a trial.
 struct KinectEnvironment {

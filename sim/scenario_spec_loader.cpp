@@ -1,7 +1,11 @@
+#include <cmath>
 #include <filesystem>
 #include <numbers>
-#include <stdexcept>
+#include <optional>
+#include <string_view>
+#include <type_traits>
 #include <variant>
+#include <vector>
 
 #include "sim/lighting_spec.h"
 #include "sim/scenario_spec.h"
@@ -65,133 +69,116 @@ NodeRef deepestNode(const NodeRef& from, std::initializer_list<const char*> path
   return node;
 }
 
-// nav's validate() says "StructName.field: rule, got value"; this fails at that field's key.
-[[noreturn]] void failAtNavigationField(const NodeRef& navigation, const std::string& message) {
-  static const std::pair<const char*, std::vector<const char*>> kSections[] = {
-      {"FollowWallParams.", {"follow_wall"}},
-      {"NdParams.", {"nd"}},
-      {"VelocityParams.", {"velocity"}},
-      {"SkirtingLineParams.", {"perception", "lines"}},
-      {"OccupancyGridParams.", {"perception", "grid"}},
-      {"PerceptionParams.", {"perception"}},
-      {"NavigatorParams.", {}}};
-  for (const auto& [prefix, sections] : kSections) {
-    if (message.rfind(prefix, 0) != 0) continue;
-    const std::string rest = message.substr(std::string(prefix).size());
-    const std::string field = rest.substr(0, rest.find(':'));
-    NodeRef node = navigation;
-    bool complete = true;
-    for (const char* section : sections) {
-      const NodeRef next = deepestNode(node, {section});
-      complete = complete && next.keyPath() != node.keyPath();
-      node = next;
-    }
-    if (complete) {
-      const NodeRef leaf = deepestNode(node, {field.c_str()});
-      if (leaf.keyPath() != node.keyPath()) leaf.fail(rest.substr(rest.find(':') + 2));
-    }
-    node.fail(rest);
-  }
-  navigation.fail(message);
-}
-
 // Loads another spec file named by `node`, re-raising its errors unchanged (they name that file).
 template <typename Loader>
 auto loadNamed(const NodeRef& node, Loader&& loader) {
   return loader(spec::namedFile(node));
 }
 
+// Reads a parameter struct from its mapping through the struct's field list (nav/param_fields.h),
+// so that a file is checked by the very bounds and rules that validate() checks. A key the file
+// writes is read, converted from its written unit and checked at its own node; a field the file
+// leaves out (or may not set) keeps its value and is checked too, failing at the nearest node the
+// file wrote. finish() then rejects the keys no field asked for.
+class FieldReader {
+ public:
+  /// Reads the mapping `map` (fails unless it is one).
+  explicit FieldReader(const NodeRef& map) : map_(std::in_place, map), at_(map) {}
+
+  /// A number: written as asNumber() or asInteger() reads it, held as written times the unit's
+  /// factor, then checked against `bounds`.
+  template <class T>
+  void number(std::string_view key, T& value, nav::Unit unit, const nav::Bounds& bounds,
+              nav::Access access = nav::Access::kFile) {
+    constexpr bool kIntegral = std::is_integral_v<T>;
+    const auto node = written(key, access);
+    double shown = static_cast<double>(value) / nav::heldPerWritten(unit);
+    if (node) {
+      if constexpr (kIntegral) {
+        value = static_cast<T>(
+            node->asInteger(static_cast<int>(std::ceil(std::max(-1e9, bounds.min))),
+                            static_cast<int>(std::floor(std::min(1e9, bounds.max)))));
+        shown = static_cast<double>(value);
+      } else {
+        shown = node->asNumber();
+        value = static_cast<T>(shown * nav::heldPerWritten(unit));
+      }
+    }
+    // The converted value is checked, as validate() checks it: a float that overflows fails.
+    if (bounds.contains(static_cast<double>(value))) return;
+    fail(node, key,
+         nav::describe(bounds, unit, kIntegral) + ", got " + nav::formatValue(shown, kIntegral));
+  }
+
+  /// A bool, when written.
+  void flag(std::string_view key, bool& value, nav::Access access = nav::Access::kFile) {
+    if (const auto node = written(key, access)) value = node->asBool();
+  }
+
+  /// An enumeration, written as one of its names.
+  template <class E, std::size_t N>
+  void choice(std::string_view key, E& value, const nav::Choice<E> (&choices)[N]) {
+    const auto node = written(key, nav::Access::kFile);
+    if (!node) return;
+    std::vector<std::string> names;
+    for (const nav::Choice<E>& c : choices) names.emplace_back(c.name);
+    const std::string name = node->asChoice(names);
+    for (const nav::Choice<E>& c : choices) {
+      if (c.name == name) value = c.value;
+    }
+  }
+
+  /// A nested struct, read from its own mapping through its own list (or checked as it is).
+  template <class P>
+  void group(std::string_view key, P& part, nav::Access access = nav::Access::kFile) {
+    if (const auto node = written(key, access)) {
+      FieldReader inner(*node);
+      P::fields(part, inner);
+      inner.finish();
+    } else {
+      FieldReader inner(at_, prefix_ + std::string(key) + ".");
+      P::fields(part, inner);
+    }
+  }
+
+  /// A rule across fields: fails at `key` (or, left out, at the nearest mapping written).
+  template <class T>
+  void check(std::string_view key, const T& value, bool ok, std::string_view rule) {
+    if (ok) return;
+    fail(written(key, nav::Access::kFile), key,
+         std::string(rule) + ", got " + nav::formatValue(value, std::is_integral_v<T>));
+  }
+
+  /// Rejects the keys of the mapping that no field read.
+  void finish() const {
+    if (map_) map_->rejectUnknownKeys();
+  }
+
+ private:
+  // A group the file leaves out: its fields are checked, errors pointing at `at`.
+  FieldReader(NodeRef at, std::string prefix) : at_(std::move(at)), prefix_(std::move(prefix)) {}
+
+  std::optional<NodeRef> written(std::string_view key, nav::Access access) {
+    if (access == nav::Access::kCodeOnly || !map_) return std::nullopt;
+    return map_->optional(std::string(key));
+  }
+
+  [[noreturn]] void fail(const std::optional<NodeRef>& node, std::string_view key,
+                         const std::string& problem) const {
+    if (node) node->fail(problem);
+    at_.fail(prefix_ + std::string(key) + ": " + problem);
+  }
+
+  std::optional<MapReader> map_;  // empty for a group the file leaves out
+  NodeRef at_;                    // where errors about fields the file did not write point
+  std::string prefix_;            // the keys from at_ to this struct, each followed by '.'
+};
+
+// Applies a `navigation` mapping through NavigatorParams' field list.
 void readNavigation(const NodeRef& node, nav::NavigatorParams& n) {
-  MapReader map(node);
-  if (auto fw = map.optional("follow_wall")) {
-    MapReader m(*fw);
-    if (auto side = m.optional("side")) {
-      n.follow_wall.side = side->asChoice({"left", "right"}) == "left" ? nav::WallSide::kLeft
-                                                                       : nav::WallSide::kRight;
-    }
-    using P = nav::FollowWallParams;
-    readFields<P>(m, n.follow_wall,
-                  {{"target_distance_m", &P::target_distance_m, kNonNegative},
-                   {"corridor_width_m", &P::corridor_width_m, kPositive},
-                   {"look_ahead_m", &P::look_ahead_m, kPositive},
-                   {"parallel_slope", &P::parallel_slope, kPositive},
-                   {"perpendicular_angle_deg", &P::perpendicular_angle_rad, {0.0, 90.0}},
-                   {"lost_walls_timeout_s", &P::lost_walls_timeout_s, kPositive}});
-  }
-  if (auto nd = map.optional("nd")) {
-    MapReader m(*nd);
-    using P = nav::NdParams;
-    readFields<P>(m, n.nd,
-                  {{"sectors", &P::sectors, {8.0, 3600.0}},
-                   {"max_range_m", &P::max_range_m, kPositive},
-                   {"security_distance_m", &P::security_distance_m, kPositive},
-                   {"wide_valley_fraction", &P::wide_valley_fraction, {0.0, 1.0, true, false}},
-                   {"discontinuity_m", &P::discontinuity_m, kNonNegative}});
-  }
-  if (auto velocity = map.optional("velocity")) {
-    MapReader m(*velocity);
-    using P = nav::VelocityParams;
-    readFields<P>(m, n.velocity,
-                  {{"max_linear_mps", &P::max_linear_mps, kPositive},
-                   {"max_angular_deg_s", &P::max_angular_radps, kPositive}});
-  }
-  if (auto perception = map.optional("perception")) {
-    MapReader m(*perception);
-    using P = nav::PerceptionParams;
-    if (auto lines = m.optional("lines")) {
-      MapReader l(*lines);
-      using L = nav::SkirtingLineParams;
-      readFields<L>(l, n.perception.lines,
-                    {{"n_rho", &L::n_rho, {2.0, 100000.0}},
-                     {"n_theta", &L::n_theta, {2.0, 100000.0}},
-                     {"min_votes", &L::min_votes, {1.0, 1e6}},
-                     {"inlier_distance_m", &L::inlier_distance_m, kPositive},
-                     {"refine_iterations", &L::refine_iterations, {1.0, 100.0}},
-                     {"foot_max_height_m", &L::foot_max_height_m, kPositive},
-                     {"fit_distance_m", &L::fit_distance_m, kPositive},
-                     {"min_inliers", &L::min_inliers, {2.0, 1e6}},
-                     {"min_length_m", &L::min_length_m, kNonNegative},
-                     {"confident_inliers", &L::confident_inliers, {1.0, 1e6}},
-                     {"max_candidates", &L::max_candidates, {1.0, 1000.0}}});
-    }
-    if (auto grid = m.optional("grid")) {
-      MapReader g(*grid);
-      using G = nav::OccupancyGridParams;
-      readFields<G>(g, n.perception.grid,
-                    {{"size_m", &G::size_m, kPositive},
-                     {"cell_m", &G::cell_m, kPositive},
-                     {"log_odds_hit", &G::log_odds_hit},
-                     {"log_odds_miss", &G::log_odds_miss},
-                     {"log_odds_min", &G::log_odds_min},
-                     {"log_odds_max", &G::log_odds_max},
-                     {"occupied_log_odds", &G::occupied_log_odds}});
-    }
-    readFields<P>(
-        m, n.perception,
-        {{"voxel_leaf_m", &P::voxel_leaf_m, kPositive},
-         {"subsample_stride_px", &P::subsample_stride_px, {0.0, 64.0}},
-         {"min_depth_m", &P::min_depth_m, kPositive},
-         {"max_depth_m", &P::max_depth_m, kPositive},
-         {"ransac_distance_m", &P::ransac_distance_m, kPositive},
-         {"ransac_max_iterations", &P::ransac_max_iterations, {1.0, 1e6}},
-         {"ransac_probability", &P::ransac_probability, {0.0, 1.0, true, true}},
-         {"floor_normal_tolerance_deg", &P::floor_normal_tolerance_rad, {0.0, 90.0, true, false}},
-         {"floor_height_tolerance_m", &P::floor_height_tolerance_m, kPositive},
-         {"floor_min_inliers", &P::floor_min_inliers, {3.0, 1e6}},
-         {"max_planes", &P::max_planes, {1.0, 20.0}},
-         {"floor_band_m", &P::floor_band_m, kPositive},
-         {"boundary_height_fraction", &P::boundary_height_fraction, {0.0, 1.0, true, false}},
-         {"obstacle_max_height_m", &P::obstacle_max_height_m, kPositive}});
-  }
-  using N = nav::NavigatorParams;
-  readFields<N>(map, n,
-                {{"stop_when_lost", &N::stop_when_lost},
-                 {"no_valley_turn_fraction", &N::no_valley_turn_fraction, {0.0, 1.0}}});
-  try {
-    n.validate();
-  } catch (const std::invalid_argument& e) {
-    failAtNavigationField(node, e.what());
-  }
+  FieldReader reader(node);
+  nav::NavigatorParams::fields(n, reader);
+  reader.finish();
 }
 
 // The navigation parameters must suit the robot and the corridor. `at` is the navigation mapping
@@ -294,8 +281,7 @@ ScenarioSpec readScenario(const NodeRef& root) {
                    {"stuck_progress_m", &R::stuck_progress_m, kNonNegative},
                    {"tipped_uprightness", &R::tipped_uprightness, {-1.0, 1.0}}});
   }
-  if (auto seed = map.optional("seed"))
-    s.seed = seed->asSeed();
+  if (auto seed = map.optional("seed")) s.seed = seed->asSeed();
   if (auto randomise = map.optional("randomise")) readRandomisation(*randomise, s.randomise);
   map.rejectUnknownKeys();
   return s;
@@ -327,35 +313,9 @@ void readLightingOverrides(const NodeRef& node, sensors::Lighting& light) {
 }
 
 void readKinectOverrides(const NodeRef& node, sensors::KinectParams& k) {
-  MapReader map(node);
-  if (auto r = map.optional("resolution")) {
-    k.resolution = r->asChoice({"vga", "qvga"}) == "vga" ? sensors::KinectResolution::kVga
-                                                         : sensors::KinectResolution::kQvga;
-  }
-  if (auto faults = map.optional("faults")) {
-    MapReader f(*faults);
-    readFields<sensors::KinectFaults>(
-        f, k.faults,
-        {{"disparity_quantisation", &sensors::KinectFaults::disparity_quantisation},
-         {"axial_noise", &sensors::KinectFaults::axial_noise},
-         {"lateral_noise", &sensors::KinectFaults::lateral_noise},
-         {"range_limits", &sensors::KinectFaults::range_limits},
-         {"grazing_dropout", &sensors::KinectFaults::grazing_dropout},
-         {"edge_dropout", &sensors::KinectFaults::edge_dropout},
-         {"projector_shadows", &sensors::KinectFaults::projector_shadows},
-         {"light", &sensors::KinectFaults::light}});
-  }
-  using P = sensors::KinectParams;
-  readFields<P>(map, k,
-                {{"rate_hz", &P::rate_hz, {1.0, 120.0}},
-                 {"threads", &P::threads, {1.0, 64.0}},
-                 {"min_depth_m", &P::min_depth_m, kPositive},
-                 {"max_depth_m", &P::max_depth_m, kPositive}});
-  try {
-    k.validate();
-  } catch (const std::invalid_argument& e) {
-    node.fail(e.what());
-  }
+  FieldReader reader(node);
+  sensors::KinectParams::fields(k, reader);
+  reader.finish();
 }
 
 void readNavigationOverrides(const NodeRef& node, ScenarioSpec& scenario) {

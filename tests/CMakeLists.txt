@@ -23,6 +23,7 @@ corridor_test(nav_tests
     nav/navigator_test.cpp
     nav/nearness_diagram_test.cpp
     nav/occupancy_grid_test.cpp
+    nav/param_fields_test.cpp
     nav/perception_allocation_test.cpp
     nav/perception_test.cpp
     nav/plane_segmentation_test.cpp
@@ -32,7 +33,8 @@ corridor_test(nav_tests
     nav/wheel_odometry_test.cpp
   LIBS corridor_nav corridor_pcl)
 corridor_test(sensors_tests SOURCES sensors/kinect_intrinsics_test.cpp sensors/kinect_test.cpp
-              sensors/lighting_test.cpp sensors/projector_shadows_test.cpp LIBS corridor_sensors)
+              sensors/kinect_params_test.cpp sensors/lighting_test.cpp
+              sensors/projector_shadows_test.cpp LIBS corridor_sensors)
 corridor_test(sim_tests
   SOURCES
     sim/closed_loop_test.cpp

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <set>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include "sim/spec_error.h"
 #include "sim/study.h"
@@ -83,6 +85,73 @@ TEST_F(BadScenario, EveryMistakeIsNamed) {
               "navigation.nd.sectors", "must lie in [8, 3600]");
   expectError(kHead + "start: {x_m: 1, y_m: -0.65}\nrandomise: {sun_elevation_deg: [50, 20]}\n", 6,
               "randomise.sun_elevation_deg", "min <= max");
+}
+
+// The navigation and Kinect mappings are read through the structs' field lists
+// (nav/param_fields.h): a bound or a rule fails at the key written, or at the nearest mapping the
+// file wrote when the key is left out; keys that only code sets stay unknown.
+TEST_F(BadScenario, ParameterFieldsFailAtTheirKeys) {
+  const std::string start = "start: {x_m: 1, y_m: -0.65}\n";
+  const std::vector<std::tuple<std::string, std::string, std::string>> cases = {
+      {"navigation: {nd: {security_distance_m: 3}}", "navigation.nd.security_distance_m",
+       "must be < max_range_m, got 3"},
+      {"navigation: {nd: {sectors: 9}}", "navigation.nd.sectors", "must be even, got 9"},
+      {"navigation: {follow_wall: {perpendicular_angle_deg: 30}}",
+       "navigation.follow_wall.perpendicular_angle_deg", "must lie in (45, 90], got 30"},
+      {"navigation: {perception: {floor_normal_tolerance_deg: 45}}",
+       "navigation.perception.floor_normal_tolerance_deg", "must lie in (0, 45), got 45"},
+      {"navigation: {perception: {lines: {min_votes: 1}}}", "navigation.perception.lines.min_votes",
+       "must lie in [2, 1000000], got 1"},
+      {"navigation: {perception: {grid: {log_odds_hit: 1e300}}}",
+       "navigation.perception.grid.log_odds_hit", "must be > 0, got 1e+300"},
+      {"navigation: {perception: {grid: {log_odds_max: 0.4}}}", "navigation.perception.grid",
+       "occupied_log_odds: must lie in [log_odds_min, log_odds_max), got 0.5"},
+      {"navigation: {perception: {obstacle_max_height_m: 0.01}}",
+       "navigation.perception.obstacle_max_height_m", "must be > floor_band_m, got 0.01"},
+      {"navigation: {follow_wall: {robot_half_width_m: 0.1}}",
+       "navigation.follow_wall.robot_half_width_m", "unknown key"},
+      {"navigation: {nd: {footprint: {front_m: 1}}}", "navigation.nd.footprint", "unknown key"},
+      {"navigation: {follow_wall: {side: middle}}", "navigation.follow_wall.side",
+       "must be one of left, right"},
+      {"kinect: {min_depth_m: 5}", "kinect", "max_depth_m: must be > min_depth_m, got 4"},
+      {"kinect: {min_depth_m: 1, max_depth_m: 0.9}", "kinect.max_depth_m",
+       "must be > min_depth_m, got 0.9"},
+      {"kinect: {threads: 65}", "kinect.threads", "must lie in [1, 64], got 65"},
+      {"kinect: {faults: {light: maybe}}", "kinect.faults.light", "expected true or false"},
+      {"kinect: {grazing_start_deg: 60}", "kinect.grazing_start_deg", "unknown key"},
+  };
+  for (const auto& [line, key, problem] : cases)
+    expectError(kHead + line + "\n" + start, 5, key, problem);
+}
+
+TEST(ScenarioSpec, ParameterFieldsReadEveryKindOfKey) {
+  const std::string text =
+      "name: t\nworld: ../worlds/paper_corridor.yaml\nrobot: ../worlds/robots/pioneer2at.yaml\n"
+      "lighting: lighting/night.yaml\nstart: {x_m: 1, y_m: -0.65}\n"
+      "kinect: {resolution: vga, threads: 4, faults: {light: false}}\n"
+      "navigation:\n"
+      "  stop_when_lost: false\n"
+      "  follow_wall: {side: left, perpendicular_angle_deg: 60}\n"
+      "  nd: {sectors: 90}\n"
+      "  velocity: {max_angular_deg_s: 0.5}\n"
+      "  perception: {floor_normal_tolerance_deg: 7, lines: {n_rho: 300}, grid: {log_odds_hit: "
+      "0.7}}\n";
+  const ScenarioSpec s = parseScenarioSpec(text, kScenarios + "inline.yaml");
+  EXPECT_EQ(s.kinect.resolution, sensors::KinectResolution::kVga);
+  EXPECT_EQ(s.kinect.threads, 4);
+  EXPECT_FALSE(s.kinect.faults.light);
+  EXPECT_TRUE(s.kinect.faults.axial_noise);
+  EXPECT_FALSE(s.navigation.stop_when_lost);
+  EXPECT_EQ(s.navigation.follow_wall.side, nav::WallSide::kLeft);
+  // Degrees become radians by one product with pi/180, as before the field lists.
+  constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+  EXPECT_EQ(s.navigation.follow_wall.perpendicular_angle_rad, 60.0 * kDegToRad);
+  EXPECT_EQ(s.navigation.perception.floor_normal_tolerance_rad, 7.0 * kDegToRad);
+  EXPECT_EQ(s.navigation.nd.sectors, 90);
+  // max_angular_deg_s has always been taken as written, in rad/s.
+  EXPECT_EQ(s.navigation.velocity.max_angular_radps, 0.5);
+  EXPECT_EQ(s.navigation.perception.lines.n_rho, 300);
+  EXPECT_EQ(s.navigation.perception.grid.log_odds_hit, 0.7f);
 }
 
 // A shortened paper trial, to keep tests quick.

@@ -136,7 +136,8 @@ TEST_F(BadInputCatalogue, EveryBadFileIsNamedAtItsLineColumnAndKey) {
       {"s_directory.yaml", edit(scenario, "worlds/paper_corridor.yaml", "worlds"),
        "2:8: world: is a directory, not a file: " + kSource + "/worlds"},
       {"s_td.yaml", scenario + "navigation:\n  follow_wall: {target_distance_m: 3.0}\n",
-       "7:36: navigation.follow_wall.target_distance_m: must be >= 0 with"},
+       "7:36: navigation.follow_wall.target_distance_m: plus the robot's half width must be < "
+       "corridor_width_m, got 3"},
       {"s_start_in_box.yaml",
        edit(scenario, "start: {x_m: 1, y_m: -0.65}", "start: {x_m: 6.0, y_m: -0.95}"),
        "5:8: start: the robot starts inside or against box 'box_on_path'"},
