@@ -24,10 +24,13 @@ cmake --build --preset fuzz
 
 out=build/fuzz
 mkdir -p "$out/corpus" "$out/findings"
-# The dictionary: YAML syntax, then every quoted key the loaders read (regenerated each run).
+# The dictionary: YAML syntax, then every quoted key the loaders read (regenerated each run),
+# with the keys of the parameter structs' field lists (nav/param_fields.h), which the scenario
+# loader reads through those lists.
 {
   cat tests/fuzz/yaml_syntax.dict
-  grep -ohE '"[a-z][a-z0-9_]*"' sim/*_loader.cpp sim/spec_file.cpp | sort -u
+  grep -ohE '"[a-z][a-z0-9_]*"' sim/*_loader.cpp sim/spec_file.cpp nav/*.h sensors/kinect.h |
+    sort -u
 } > "$out/yaml_loaders.dict"
 
 log="$out/fuzz.log"
