@@ -29,7 +29,7 @@ mkdir -p "$out/corpus" "$out/findings"
 # loader reads through those lists.
 {
   cat tests/fuzz/yaml_syntax.dict
-  grep -ohE '"[a-z][a-z0-9_]*"' sim/*_loader.cpp sim/spec_file.cpp nav/*.h sensors/kinect.h |
+  grep -ohE '"[a-z][a-z0-9_]*"' sim/spec/*_loader.cpp sim/spec/spec_file.cpp nav/*.h sensors/kinect.h |
     sort -u
 } > "$out/yaml_loaders.dict"
 

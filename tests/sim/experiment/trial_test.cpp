@@ -136,7 +136,7 @@ TEST(ScenarioSpec, ParameterFieldsReadEveryKindOfKey) {
       "  velocity: {max_angular_deg_s: 0.5}\n"
       "  perception: {floor_normal_tolerance_deg: 7, lines: {n_rho: 300}, grid: {log_odds_hit: "
       "0.7}}\n";
-  const ScenarioSpec s = parseScenarioSpec(text, kScenarios + "inline.yaml");
+  const spec::ScenarioSpec s = spec::parseScenarioSpec(text, kScenarios + "inline.yaml");
   EXPECT_EQ(s.kinect.resolution, sensors::KinectResolution::kVga);
   EXPECT_EQ(s.kinect.threads, 4);
   EXPECT_FALSE(s.kinect.faults.light);
