@@ -41,6 +41,7 @@ corridor_test(sim_tests
     sim/casting/kinect_world_test.cpp
     sim/experiment/closed_loop_test.cpp
     sim/experiment/proportion_statistics_test.cpp
+    sim/experiment/study_folder_test.cpp
     sim/experiment/study_merge_test.cpp
     sim/experiment/study_report_test.cpp
     sim/experiment/trial_faults_test.cpp
