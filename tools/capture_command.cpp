@@ -1,5 +1,11 @@
 #include "tools/capture_command.h"
 
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <memory>
+#include <numbers>
+#include "tools/cli_flags.h"
+
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -69,6 +75,43 @@ int runCapture(const CaptureOptions& options, std::ostream& out, std::ostream& e
       << " sunlit; wrote depth.png, preview.png, cloud.pcd, stats.txt in " << options.out_dir
       << '\n';
   return 0;
+}
+
+Subcommand addCaptureCommand(CLI::App& app) {
+  struct Flags {
+    CaptureOptions options;
+    double yaw_deg = 0.0;
+    bool no_faults = false;
+  };
+  auto flags = std::make_shared<Flags>();
+  CaptureOptions& o = flags->options;
+  auto* command = app.add_subcommand(
+      "capture",
+      "Take one simulated Kinect frame from a pose; write depth.png, preview.png, cloud.pcd");
+  command->add_option("world", o.world_file, "world YAML")->required();
+  command->add_option("robot", o.robot_file, "robot YAML (its Kinect mount)")->required();
+  command->add_option("--lighting", o.lighting_file,
+                      "lighting preset YAML (scenarios/lighting/*.yaml; default: ambient only)");
+  command->add_option("--x", o.x_m, "robot x, m")->capture_default_str()->check(finiteNumber());
+  command->add_option("--y", o.y_m, "robot y, m")->capture_default_str()->check(finiteNumber());
+  command->add_option("--yaw-deg", flags->yaw_deg, "robot heading, deg")
+      ->capture_default_str()
+      ->check(finiteNumber());
+  command->add_option("--resolution", o.resolution, "vga or qvga")
+      ->check(CLI::IsMember({"vga", "qvga"}))
+      ->capture_default_str();
+  command->add_option("--caster", o.caster, "embree (default) or bullet (reference)")
+      ->check(CLI::IsMember({"embree", "bullet"}))
+      ->capture_default_str();
+  command->add_flag("--no-faults", flags->no_faults, "ideal depth: every Kinect fault off");
+  command->add_option("--seed", o.seed, "noise seed")->capture_default_str()->check(wholeSeed());
+  command->add_option("--out", o.out_dir, "output folder")->required();
+  addOverwriteFlag(*command, o.overwrite);
+  return {command, [flags] {
+            flags->options.yaw_rad = flags->yaw_deg * std::numbers::pi / 180.0;
+            flags->options.faults = !flags->no_faults;
+            return runCapture(flags->options, std::cout, std::cerr);
+          }};
 }
 
 }  // namespace corridor::tools

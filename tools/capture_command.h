@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <ostream>
 #include <string>
+#include "tools/cli_flags.h"
 
 namespace corridor::tools {
 
@@ -25,5 +26,9 @@ struct CaptureOptions {
 /// Captures the frame and writes depth.png (16-bit mm), preview.png (false colour), cloud.pcd and
 /// stats.txt into out_dir. Returns 0, or 2 for a bad input (one line on `errors`).
 int runCapture(const CaptureOptions& options, std::ostream& out, std::ostream& errors);
+
+/// Adds `capture WORLD ROBOT --out DIR [--lighting --x --y --yaw-deg --resolution --caster
+/// --no-faults --seed --overwrite]` to `app`.
+Subcommand addCaptureCommand(CLI::App& app);
 
 }  // namespace corridor::tools

@@ -1,5 +1,12 @@
 #include "tools/drive_command.h"
 
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <numbers>
+#include "tools/cli_flags.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -86,6 +93,45 @@ int runDrive(const DriveOptions& options, std::ostream& out, std::ostream& error
     }
   }
   return 0;
+}
+
+Subcommand addDriveCommand(CLI::App& app) {
+  struct Flags {
+    DriveOptions options;
+    double yaw_deg = 0.0;
+  };
+  auto flags = std::make_shared<Flags>();
+  DriveOptions& o = flags->options;
+  o.start_x_m = std::numeric_limits<double>::quiet_NaN();
+  auto* command = app.add_subcommand(
+      "drive",
+      "Hold one (v, w) command in a world, open loop, with Bullet physics; report the end");
+  command->add_option("world", o.world_file, "world YAML")->required();
+  command->add_option("robot", o.robot_file, "robot YAML")->required();
+  command->add_option("--v", o.linear_mps, "forward speed, m/s")
+      ->capture_default_str()
+      ->check(finiteNumber());
+  command->add_option("--w", o.angular_radps, "turn rate, rad/s")
+      ->capture_default_str()
+      ->check(finiteNumber());
+  command->add_option("--seconds", o.duration_s, "simulated duration, s")
+      ->check(CLI::Range(0.0, 3600.0))
+      ->capture_default_str()
+      ->check(finiteNumber());
+  command->add_option("--start-x", o.start_x_m, "start x, m (default: the entrance)")
+      ->check(finiteNumber());
+  command->add_option("--start-y", o.start_y_m, "start y, m")
+      ->capture_default_str()
+      ->check(finiteNumber());
+  command->add_option("--start-yaw-deg", flags->yaw_deg, "start heading, deg")
+      ->capture_default_str()
+      ->check(finiteNumber());
+  command->add_option("--trajectory", o.trajectory_csv,
+                      "write the 10 Hz trajectory (truth and odometry) to this CSV file");
+  return {command, [flags] {
+            flags->options.start_yaw_rad = flags->yaw_deg * std::numbers::pi / 180.0;
+            return runDrive(flags->options, std::cout, std::cerr);
+          }};
 }
 
 }  // namespace corridor::tools

@@ -2,6 +2,7 @@
 
 #include <ostream>
 #include <string>
+#include "tools/cli_flags.h"
 
 namespace corridor::tools {
 
@@ -21,5 +22,9 @@ struct DriveOptions {
 /// Runs the drive and prints a summary (where the robot ended, odometry error, contacts).
 /// Returns 0, or 2 when an input is bad (with one line on `errors`).
 int runDrive(const DriveOptions& options, std::ostream& out, std::ostream& errors);
+
+/// Adds `drive WORLD ROBOT [--v --w --seconds --start-x --start-y --start-yaw-deg
+/// --trajectory]` to `app`.
+Subcommand addDriveCommand(CLI::App& app);
 
 }  // namespace corridor::tools

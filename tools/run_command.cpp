@@ -1,15 +1,20 @@
 #include "tools/run_command.h"
 
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <memory>
+#include "tools/cli_flags.h"
+
 #include <filesystem>
 #include <iomanip>
 #include <sstream>
 
+#include "sim/experiment/build_identity_json.h"
 #include "sim/experiment/trial.h"
 #include "sim/experiment/trial_record_json.h"
 #include "sim/render/gl_canvas.h"
 #include "sim/render/trial_views.h"
 #include "sim/spec/scenario_spec.h"
-#include "sim/experiment/build_identity_json.h"
 #include "tools/output_folder.h"
 #include "tools/trial_selection.h"
 
@@ -76,6 +81,36 @@ int runTrialCommand(const RunOptions& options, std::ostream& out, std::ostream& 
   }
   // A failed traversal is a result, not an error: 1, apart from bad input's 2.
   return r.outcome == "success" ? 0 : 1;
+}
+
+Subcommand addRunCommand(CLI::App& app) {
+  struct Flags {
+    RunOptions options;
+    std::uint64_t seed = 0;
+    CLI::Option* seed_given = nullptr;
+  };
+  auto flags = std::make_shared<Flags>();
+  RunOptions& o = flags->options;
+  auto* command = app.add_subcommand(
+      "run", "Run one closed-loop trial; exit 0 when it traversed the corridor, 1 when it failed");
+  command
+      ->add_option("scenario", o.scenario_file,
+                   "scenario YAML, or a study YAML to replay one of its trials")
+      ->required();
+  command->add_option("--condition", o.condition,
+                      "with a study file: replay that condition's trial whose seed is --seed");
+  flags->seed_given =
+      command->add_option("--seed", flags->seed, "trial seed (default: the scenario's)")
+          ->check(wholeSeed());
+  command->add_option(
+      "--out", o.out_dir,
+      "write trial.json, trajectory.csv, top.png (and chase.png if it failed) here");
+  addOverwriteFlag(*command, o.overwrite);
+  command->add_flag("--json", o.json, "print the trial's trials.jsonl object");
+  return {command, [flags] {
+            if (*flags->seed_given) flags->options.seed = flags->seed;
+            return runTrialCommand(flags->options, std::cout, std::cerr);
+          }};
 }
 
 }  // namespace corridor::tools

@@ -4,6 +4,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include "tools/cli_flags.h"
 
 namespace corridor::tools {
 
@@ -22,5 +23,8 @@ struct RunOptions {
 /// trial, chase.png (the chase view of the moment it failed). Returns 0 when the robot traversed
 /// the corridor, 1 when the trial failed, 2 for a bad input (one line on `errors`).
 int runTrialCommand(const RunOptions& options, std::ostream& out, std::ostream& errors);
+
+/// Adds `run SCENARIO [--condition --seed --out --overwrite --json]` to `app`.
+Subcommand addRunCommand(CLI::App& app);
 
 }  // namespace corridor::tools

@@ -4,6 +4,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include "tools/cli_flags.h"
 
 namespace corridor::tools {
 
@@ -40,5 +41,11 @@ int runFramesCommand(const FramesOptions& options, std::ostream& out, std::ostre
 /// Checks a --out picture path: ends in ".png" and is not a folder; creates its parent folder.
 /// On failure writes one line naming --out and returns false.
 bool preparePngPath(const std::string& path, std::ostream& errors);
+
+/// Adds `snapshot SCENARIO --out FILE [--condition --seed --view --at]` to `app`.
+Subcommand addSnapshotCommand(CLI::App& app);
+
+/// Adds `frames SCENARIO --at T --out DIR [--condition --seed --overwrite]` to `app`.
+Subcommand addFramesCommand(CLI::App& app);
 
 }  // namespace corridor::tools

@@ -1,5 +1,10 @@
 #include "tools/study_command.h"
 
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <memory>
+#include "tools/cli_flags.h"
+
 #include <signal.h>
 #include <unistd.h>
 #include <nlohmann/json.hpp>
@@ -310,6 +315,52 @@ int runMergeCommand(const std::vector<std::string>& shard_dirs, const std::strin
     errors << "corridor-sim: merge: " << e.what() << '\n';
     return 2;
   }
+}
+
+Subcommand addStudyCommand(CLI::App& app) {
+  auto options = std::make_shared<StudyOptions>();
+  StudyOptions& o = *options;
+  auto* command = app.add_subcommand(
+      "study", "Run a Monte Carlo study; write trials.jsonl, summary.csv, report.md");
+  command->add_option("study", o.study_file, "study YAML");
+  command->add_option("--threads", o.threads, "trials in parallel (default: every core)")
+      ->check(CLI::Range(1, 256));
+  command->add_option("--shard", o.shard, "K/N: run only the trials whose index % N == K")
+      ->capture_default_str();
+  command->add_option("--trials", o.trials, "trials per condition (default: the study's)")
+      ->check(CLI::Range(1, 1000000));
+  auto* out = command->add_option("--out", o.out_dir, "output folder");
+  addOverwriteFlag(*command, o.overwrite);
+  command
+      ->add_option("--resume", o.resume_dir,
+                   "finish a stopped study in its output folder (runs only the missing trials)")
+      ->excludes(out)
+      ->excludes("--overwrite")
+      ->excludes("study")
+      ->excludes("--trials")
+      ->excludes("--shard");
+  return {command, [options] {
+            options->progress_on_terminal = stderrIsTerminal();
+            return runStudyCommand(*options, std::cout, std::cerr);
+          }};
+}
+
+Subcommand addMergeCommand(CLI::App& app) {
+  struct Flags {
+    std::vector<std::string> dirs;
+    std::string out;
+    bool overwrite = false;
+  };
+  auto flags = std::make_shared<Flags>();
+  auto* command =
+      app.add_subcommand("merge", "Join the output folders of a study's shards into one");
+  command->add_option("dirs", flags->dirs, "shard output folders")->required();
+  command->add_option("--out", flags->out, "output folder (may be one of the shard folders)")
+      ->required();
+  addOverwriteFlag(*command, flags->overwrite);
+  return {command, [flags] {
+            return runMergeCommand(flags->dirs, flags->out, flags->overwrite, std::cout, std::cerr);
+          }};
 }
 
 }  // namespace corridor::tools

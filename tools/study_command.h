@@ -3,6 +3,7 @@
 #include <ostream>
 #include <string>
 #include <vector>
+#include "tools/cli_flags.h"
 
 namespace corridor::tools {
 
@@ -37,5 +38,12 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
 /// cleared, so it may be one of them).
 int runMergeCommand(const std::vector<std::string>& shard_dirs, const std::string& out_dir,
                     bool overwrite, std::ostream& out, std::ostream& errors);
+
+/// Adds `study STUDY --out DIR [--threads --shard --trials --overwrite]` and its
+/// `study --resume DIR` to `app`.
+Subcommand addStudyCommand(CLI::App& app);
+
+/// Adds `merge DIR... --out DIR [--overwrite]` to `app`.
+Subcommand addMergeCommand(CLI::App& app);
 
 }  // namespace corridor::tools

@@ -1,0 +1,46 @@
+#include "tools/cli_flags.h"
+
+#include <unistd.h>
+#include <CLI/CLI.hpp>
+
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+
+namespace corridor::tools {
+
+const CLI::Validator& finiteNumber() {
+  static const CLI::Validator validator(
+      [](std::string& text) -> std::string {
+        const double value = std::strtod(text.c_str(), nullptr);
+        return std::isfinite(value) ? "" : "must be a finite number, got " + text;
+      },
+      "FINITE");
+  return validator;
+}
+
+const CLI::Validator& wholeSeed() {
+  static const CLI::Validator validator(
+      [](std::string& text) -> std::string {
+        std::uint64_t value = 0;
+        const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+        const bool whole = error == std::errc() && end == text.data() + text.size();
+        return whole ? "" : "must be a whole number from 0 to 2^64 - 1, got " + text;
+      },
+      "SEED");
+  return validator;
+}
+
+void addOverwriteFlag(CLI::App& command, bool& overwrite) {
+  command.add_flag("--overwrite", overwrite,
+                   "replace the results in --out: the files any subcommand writes there "
+                   "(trials.jsonl, report.md, top_*.png, trial.json, nav.json, ...), which are "
+                   "removed first; without it a folder holding any is refused (exit 2). Other "
+                   "files are kept");
+}
+
+bool stderrIsTerminal() { return isatty(STDERR_FILENO) != 0; }
+
+}  // namespace corridor::tools
