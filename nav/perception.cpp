@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <pcl/ModelCoefficients.h>
+#include <pcl/console/print.h>
 #include <pcl/PointIndices.h>
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/point_cloud.h>
@@ -368,5 +369,7 @@ const PerceptionResult& Perception::process(const DepthFrame& frame, const Camer
   }
   return r;
 }
+
+void silencePclConsole() { pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS); }
 
 }  // namespace corridor::nav

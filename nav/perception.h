@@ -52,4 +52,10 @@ class Perception {
   std::unique_ptr<Impl> impl_;
 };
 
+/// Keeps PCL's console quiet for the rest of the process. PCL 1.13 reports RANSAC's routine
+/// rejection of a collinear sample at error level (sac_model_plane.hpp), from every worker
+/// thread and through a study's progress line; a frame without a floor is already in the
+/// navigator's own records. A program calls it once, before its first frame.
+void silencePclConsole();
+
 }  // namespace corridor::nav

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "nav/perception.h"
 #include "sensors/kernel_paths.h"
 #include "tools/capture_command.h"
 #include "tools/cli_flags.h"
@@ -59,6 +60,7 @@ int main(int argc, char** argv) {
     std::cerr << "corridor-sim: " << e.what() << '\n';
     return tools::kBadInput;
   }
+  corridor::nav::silencePclConsole();
   if (app.get_subcommands().empty()) return runDefaultStudy(default_overwrite);
   // The top-level flag is the default job's; a subcommand has its own.
   if (default_overwrite) {
