@@ -1,14 +1,12 @@
 #include "tools/capture_command.h"
 
 #include <CLI/CLI.hpp>
-#include <iostream>
-#include <memory>
-#include <numbers>
-#include "tools/cli_flags.h"
 
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <memory>
+#include <numbers>
 #include <sstream>
 
 #include "sensors/kinect.h"
@@ -16,10 +14,12 @@
 #include "sim/casting/embree_ray_caster.h"
 #include "sim/casting/kinect_environment.h"
 #include "sim/experiment/trial_record_json.h"
+#include "sim/io/atomic_file.h"
 #include "sim/io/depth_export.h"
 #include "sim/physics/world.h"
 #include "sim/spec/robot_spec.h"
 #include "sim/spec/spec_error.h"
+#include "tools/cli_flags.h"
 #include "tools/output_folder.h"
 
 namespace corridor::tools {
@@ -68,7 +68,7 @@ int runCapture(const CaptureOptions& options, std::ostream& out, std::ostream& e
         << "\nprojector_shadow " << s.projector_shadow << "\ndropped " << s.dropped
         << "\nout_of_range " << s.out_of_range << "\nsunlit " << s.sunlit << "\ndropout_fraction "
         << s.dropoutFraction() << '\n';
-  sim::experiment::writeFileAtomically((dir / "stats.txt").string(), stats.str());
+  sim::io::writeFileAtomically((dir / "stats.txt").string(), stats.str());
   out << "captured " << frame.intrinsics.width << "x" << frame.intrinsics.height << " in "
       << world_spec.name << ": " << s.valid << " valid pixels ("
       << 100.0 * (1.0 - s.dropoutFraction()) << " %), " << s.sunlit

@@ -1,11 +1,6 @@
 #include "tools/drive_command.h"
 
 #include <CLI/CLI.hpp>
-#include <iostream>
-#include <limits>
-#include <memory>
-#include <numbers>
-#include "tools/cli_flags.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,14 +8,20 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <numbers>
 #include <sstream>
 
 #include "sim/experiment/trial_record_json.h"
+#include "sim/io/atomic_file.h"
 #include "sim/physics/pioneer.h"
 #include "sim/physics/world.h"
 #include "sim/spec/robot_spec.h"
 #include "sim/spec/spec_error.h"
 #include "sim/spec/world_spec.h"
+#include "tools/cli_flags.h"
 
 namespace corridor::tools {
 
@@ -68,7 +69,7 @@ int runDrive(const DriveOptions& options, std::ostream& out, std::ostream& error
 
   if (!options.trajectory_csv.empty()) {
     try {
-      sim::experiment::writeFileAtomically(options.trajectory_csv, csv.str());
+      sim::io::writeFileAtomically(options.trajectory_csv, csv.str());
     } catch (const std::exception& e) {
       errors << options.trajectory_csv << ": cannot write the trajectory (" << e.what() << ")\n";
       return 2;

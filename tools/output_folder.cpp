@@ -1,4 +1,5 @@
 #include "tools/output_folder.h"
+#include "sim/io/atomic_file.h"
 
 #include <algorithm>
 #include <filesystem>

@@ -1,20 +1,21 @@
 #include "tools/run_command.h"
 
 #include <CLI/CLI.hpp>
-#include <iostream>
-#include <memory>
-#include "tools/cli_flags.h"
 
 #include <filesystem>
 #include <iomanip>
+#include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "sim/experiment/build_identity_json.h"
 #include "sim/experiment/trial.h"
 #include "sim/experiment/trial_record_json.h"
+#include "sim/io/atomic_file.h"
 #include "sim/render/gl_canvas.h"
 #include "sim/render/trial_views.h"
 #include "sim/spec/scenario_spec.h"
+#include "tools/cli_flags.h"
 #include "tools/output_folder.h"
 #include "tools/trial_selection.h"
 
@@ -57,13 +58,13 @@ int runTrialCommand(const RunOptions& options, std::ostream& out, std::ostream& 
     // The trial's own facts, as trials.jsonl has them, and what computed them.
     auto trial_json = nlohmann::ordered_json::parse(sim::experiment::toJsonLine(r));
     trial_json["build"] = sim::experiment::buildIdentityJson();
-    sim::experiment::writeFileAtomically((dir / "trial.json").string(), trial_json.dump() + "\n");
+    sim::io::writeFileAtomically((dir / "trial.json").string(), trial_json.dump() + "\n");
     std::ostringstream csv;
     csv << std::setprecision(9) << "t_s,x_m,y_m,yaw_rad\n";
     for (const auto& s : r.trajectory) {
       csv << s.t_s << ',' << s.x_m << ',' << s.y_m << ',' << s.yaw_rad << '\n';
     }
-    sim::experiment::writeFileAtomically((dir / "trajectory.csv").string(), csv.str());
+    sim::io::writeFileAtomically((dir / "trajectory.csv").string(), csv.str());
     // The trial stands at its end: for a failure, the chase view shows the moment it failed.
     const bool failed = r.outcome != "success";
     try {

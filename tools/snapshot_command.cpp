@@ -1,23 +1,24 @@
 #include "tools/snapshot_command.h"
 
 #include <CLI/CLI.hpp>
-#include <iostream>
-#include <memory>
-#include "tools/cli_flags.h"
 
 #include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
+#include <iostream>
+#include <memory>
 #include <stdexcept>
 
 #include "sim/experiment/trial.h"
 #include "sim/experiment/trial_record_json.h"
+#include "sim/io/atomic_file.h"
 #include "sim/io/depth_export.h"
 #include "sim/io/navigator_record_json.h"
 #include "sim/render/gl_canvas.h"
 #include "sim/render/trial_views.h"
 #include "sim/spec/scenario_spec.h"
+#include "tools/cli_flags.h"
 #include "tools/output_folder.h"
 #include "tools/trial_selection.h"
 
@@ -116,7 +117,7 @@ int runFramesCommand(const FramesOptions& options, std::ostream& out, std::ostre
     sim::io::writeDepthPng(trial.lastFrame(), (dir / "depth.png").string());
     sim::io::writeCloudPcd(trial.lastFrame(), (dir / "cloud.pcd").string());
     panel.writePng((dir / "panel.png").string());
-    sim::experiment::writeFileAtomically(
+    sim::io::writeFileAtomically(
         (dir / "nav.json").string(),
         sim::io::navigatorRecordJson(trial.navigation(), trial.navigator().perception().result()));
   } catch (const std::runtime_error& e) {

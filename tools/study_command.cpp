@@ -1,12 +1,8 @@
 #include "tools/study_command.h"
 
-#include <CLI/CLI.hpp>
-#include <iostream>
-#include <memory>
-#include "tools/cli_flags.h"
-
 #include <signal.h>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <atomic>
@@ -14,7 +10,9 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -28,10 +26,12 @@
 #include "sim/experiment/study_merge.h"
 #include "sim/experiment/study_report.h"
 #include "sim/experiment/trial_record_json.h"
+#include "sim/io/atomic_file.h"
 #include "sim/render/gl_canvas.h"
 #include "sim/render/sweep_plot.h"
 #include "sim/render/trial_views.h"
 #include "sim/spec/spec_error.h"
+#include "tools/cli_flags.h"
 #include "tools/output_folder.h"
 #include "tools/study_progress.h"
 
@@ -270,7 +270,7 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
   const auto report_lines = drawStudyPictures(dir, description, &p.study, records, pictures,
                                               "study: cannot draw the top views: ", errors);
   p.folder->finish(records, report_lines);
-  sim::experiment::writeFileAtomically((dir / "timing.json").string(), timing.dump(2) + "\n");
+  sim::io::writeFileAtomically((dir / "timing.json").string(), timing.dump(2) + "\n");
   int successes = 0;
   for (const auto& r : records) successes += r.outcome == "success" ? 1 : 0;
   out << p.study.name << ": " << successes << " of " << records.size() << " trials succeeded\n";

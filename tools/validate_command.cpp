@@ -1,12 +1,13 @@
 #include "tools/validate_command.h"
 
 #include <CLI/CLI.hpp>
+
 #include <iostream>
 #include <memory>
-#include "tools/cli_flags.h"
 
 #include "sim/spec/spec_error.h"
 #include "sim/spec/spec_file.h"
+#include "tools/cli_flags.h"
 
 namespace corridor::tools {
 

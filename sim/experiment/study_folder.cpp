@@ -8,6 +8,7 @@
 #include "sim/experiment/study.h"
 #include "sim/experiment/study_merge.h"
 #include "sim/experiment/trial_record_json.h"
+#include "sim/io/atomic_file.h"
 
 namespace corridor::sim::experiment {
 
@@ -90,12 +91,12 @@ void writeStudyResults(const fs::path& dir, const StudyDescription& d,
                        const std::vector<std::string>& report_lines) {
   std::string lines;
   for (const auto& r : records) lines += toJsonLine(r) + "\n";
-  writeFileAtomically((dir / "trials.jsonl").string(), lines);
+  io::writeFileAtomically((dir / "trials.jsonl").string(), lines);
   const auto summaries = summariseStudy(d, records);
-  writeFileAtomically((dir / "summary.csv").string(), summaryCsv(summaries));
-  writeFileAtomically((dir / "report.md").string(),
-                      reportMarkdown(d.name, summaries, report_lines, d.sweep_axis));
-  writeFileAtomically((dir / "study.json").string(), studyJson(d));
+  io::writeFileAtomically((dir / "summary.csv").string(), summaryCsv(summaries));
+  io::writeFileAtomically((dir / "report.md").string(),
+                          reportMarkdown(d.name, summaries, report_lines, d.sweep_axis));
+  io::writeFileAtomically((dir / "study.json").string(), studyJson(d));
 }
 
 StudyFolder::StudyFolder(fs::path dir, StudyDescription description, bool append_to_journal)
@@ -107,7 +108,7 @@ StudyFolder::StudyFolder(fs::path dir, StudyDescription description, bool append
 
 StudyFolder StudyFolder::create(const fs::path& dir, StudyDescription description) {
   // study.json first, so that a run killed at any moment can be resumed.
-  writeFileAtomically((dir / "study.json").string(), studyJson(description));
+  io::writeFileAtomically((dir / "study.json").string(), studyJson(description));
   return StudyFolder(dir, std::move(description), false);
 }
 

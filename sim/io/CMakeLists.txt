@@ -2,6 +2,7 @@
 # PCL found directly, as in nav/ (its package file drags in VTK).
 find_library(CORRIDOR_PCL_io_LIBRARY pcl_io REQUIRED)
 add_library(corridor_io
+  atomic_file.cpp
   depth_pcd.cpp
   depth_png.cpp
   navigator_record_json.cpp

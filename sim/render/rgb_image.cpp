@@ -9,7 +9,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "sim/experiment/trial_record_json.h"
+#include "sim/io/atomic_file.h"
 
 namespace corridor::sim::render {
 
@@ -202,7 +202,7 @@ void RgbImage::writePng(const std::string& path) const {
   png_write_image(png, rows.data());
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  experiment::writeFileAtomically(path, buffer.bytes);
+  io::writeFileAtomically(path, buffer.bytes);
 }
 
 RgbImage readRgbPng(const std::string& path) {

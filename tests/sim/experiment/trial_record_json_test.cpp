@@ -1,4 +1,5 @@
 #include "sim/experiment/trial_record_json.h"
+#include "sim/io/atomic_file.h"
 
 #include <gtest/gtest.h>
 
@@ -286,16 +287,16 @@ TEST_F(TrialRecordJsonFiles, MissingFileIsNamed) {
 
 TEST_F(TrialRecordJsonFiles, AtomicWriteReplacesTheFileAndLeavesNoPartial) {
   const std::string path = write("summary.csv", "old contents\n");
-  experiment::writeFileAtomically(path, "new\ncontents\n");
+  io::writeFileAtomically(path, "new\ncontents\n");
   EXPECT_EQ(slurp(path), "new\ncontents\n");
   EXPECT_FALSE(fs::exists(path + ".partial"));
-  experiment::writeFileAtomically(path, "");
+  io::writeFileAtomically(path, "");
   EXPECT_EQ(slurp(path), "");
 }
 
 TEST_F(TrialRecordJsonFiles, AtomicWriteIntoAMissingFolderThrowsNamingIt) {
   const std::string path = (dir_ / "no_such_dir" / "x.csv").string();
-  const std::string error = errorOf([&] { experiment::writeFileAtomically(path, "x"); });
+  const std::string error = errorOf([&] { io::writeFileAtomically(path, "x"); });
   EXPECT_NE(error.find(path + ".partial"), std::string::npos) << error;
 }
 
