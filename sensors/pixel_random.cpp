@@ -38,11 +38,4 @@ const QuantileTable kQuantiles;
 
 const float* PixelRandom::gaussianQuantiles() { return kQuantiles.value.data(); }
 
-std::uint64_t deriveStreamKey(std::uint64_t seed, const char* name) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a of the name
-  for (const char* c = name; *c != '\0'; ++c)
-    h = (h ^ static_cast<unsigned char>(*c)) * 0x100000001b3ULL;
-  return PixelRandom::mix(seed ^ PixelRandom::mix(h));
-}
-
 }  // namespace corridor::sensors

@@ -2,6 +2,8 @@
 
 #include <cstdint>
 
+#include "sensors/seed_mixing.h"
+
 namespace corridor::sensors {
 
 /// Counter-based randomness: every random number is a pure function of (stream key, frame,
@@ -11,20 +13,15 @@ class PixelRandom {
   /// `stream_key` comes from the trial seed and the sensor's name.
   explicit PixelRandom(std::uint64_t stream_key) : key_(stream_key) {}
 
-  /// The splitmix64 finaliser: a bijective 64-bit mix.
-  static std::uint64_t mix(std::uint64_t x) {
-    x += 0x9e3779b97f4a7c15ULL;
-    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-    return x ^ (x >> 31);
+  /// The key of one frame's numbers: the frame's sub-stream of the sensor's stream.
+  [[nodiscard]] std::uint64_t frameKey(std::uint64_t frame) const {
+    return subStreamKey(key_, frame);
   }
 
-  /// The key of one frame's numbers: mixes the stream key with the frame number.
-  [[nodiscard]] std::uint64_t frameKey(std::uint64_t frame) const { return mix(key_ ^ mix(frame)); }
-
-  /// 64 random bits for one pixel of the frame whose key is `frame_key`.
+  /// 64 random bits for one pixel of the frame whose key is `frame_key`: the frame's stream read
+  /// at the pixel's index.
   [[nodiscard]] static std::uint64_t bits(std::uint64_t frame_key, std::uint64_t pixel) {
-    return mix(frame_key + pixel * 0x9e3779b97f4a7c15ULL);
+    return streamBits(frame_key, pixel);
   }
 
   /// Quantiles of the standard normal at (k + 0.5) / 4096: a 16 KB table that stays in the L1
@@ -50,8 +47,5 @@ class PixelRandom {
 
 /// Nearest integer, halves away from zero, without a libm call (floor is one on baseline x86-64).
 inline int roundToInt(float x) { return static_cast<int>(x + (x >= 0.0f ? 0.5f : -0.5f)); }
-
-/// Derives the key of a named random stream from a seed (splitmix64 of seed and name hash).
-std::uint64_t deriveStreamKey(std::uint64_t seed, const char* name);
 
 }  // namespace corridor::sensors

@@ -6,7 +6,7 @@
 #include <mutex>
 #include <thread>
 
-#include "sensors/pixel_random.h"
+#include "sensors/seed_mixing.h"
 #include "sim/experiment/study_merge.h"
 #include "sim/experiment/trial.h"
 
@@ -14,8 +14,8 @@ namespace corridor::sim::experiment {
 
 std::uint64_t trialSeed(std::uint64_t study_seed, const std::string& condition, int index) {
   const std::uint64_t condition_key = sensors::deriveStreamKey(study_seed, condition.c_str());
-  return sensors::PixelRandom::mix(condition_key +
-                                   0x9e3779b97f4a7c15ULL * static_cast<std::uint64_t>(index + 1));
+  // Draw index + 1 of the condition's stream (draw 0 has never been used).
+  return sensors::streamBits(condition_key, static_cast<std::uint64_t>(index + 1));
 }
 
 spec::ScenarioSpec trialScenario(const spec::StudySpec& study,

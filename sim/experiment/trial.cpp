@@ -8,7 +8,7 @@
 #include <limits>
 
 #include "sensors/kinect.h"
-#include "sensors/pixel_random.h"
+#include "sensors/seed_mixing.h"
 #include "sim/casting/embree_ray_caster.h"
 #include "sim/casting/kinect_environment.h"
 #include "sim/physics/solid_mesh.h"
@@ -25,7 +25,7 @@ class Draws {
  public:
   explicit Draws(std::uint64_t key) : key_(key) {}
   double uniform(double lo, double hi) {
-    const std::uint64_t bits = sensors::PixelRandom::mix(key_ + 0x9e3779b97f4a7c15ULL * ++counter_);
+    const std::uint64_t bits = sensors::streamBits(key_, ++counter_);
     return lo + (hi - lo) * static_cast<double>(bits >> 11) * 0x1.0p-53;
   }
   double symmetric(double half_width) {
