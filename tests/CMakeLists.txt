@@ -42,6 +42,7 @@ corridor_test(sim_tests
     sim/experiment/proportion_statistics_test.cpp
     sim/experiment/study_merge_test.cpp
     sim/experiment/study_report_test.cpp
+    sim/experiment/trial_draws_test.cpp
     sim/experiment/trial_faults_test.cpp
     sim/experiment/trial_record_json_test.cpp
     sim/experiment/trial_test.cpp

@@ -7,6 +7,7 @@ add_library(corridor_experiment
   study_merge.cpp
   study_report.cpp
   trial.cpp
+  trial_draws.cpp
   trial_record_json.cpp
 )
 target_include_directories(corridor_experiment PUBLIC ${PROJECT_SOURCE_DIR})

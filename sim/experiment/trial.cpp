@@ -8,9 +8,9 @@
 #include <limits>
 
 #include "sensors/kinect.h"
-#include "sensors/seed_mixing.h"
 #include "sim/casting/embree_ray_caster.h"
 #include "sim/casting/kinect_environment.h"
+#include "sim/experiment/trial_draws.h"
 #include "sim/physics/solid_mesh.h"
 
 namespace corridor::sim::experiment {
@@ -18,24 +18,6 @@ namespace corridor::sim::experiment {
 namespace {
 
 constexpr double kTrajectoryPeriodS = 0.1;
-
-// Uniform draws that are a pure function of a stream key and a counter (the same on every
-// platform, unlike std::uniform_real_distribution).
-class Draws {
- public:
-  explicit Draws(std::uint64_t key) : key_(key) {}
-  double uniform(double lo, double hi) {
-    const std::uint64_t bits = sensors::streamBits(key_, ++counter_);
-    return lo + (hi - lo) * static_cast<double>(bits >> 11) * 0x1.0p-53;
-  }
-  double symmetric(double half_width) {
-    return half_width > 0.0 ? uniform(-half_width, half_width) : 0.0;
-  }
-
- private:
-  std::uint64_t key_;
-  std::uint64_t counter_ = 0;
-};
 
 }  // namespace
 
@@ -52,26 +34,16 @@ struct Trial::Sensing {
 Trial::Trial(const spec::ScenarioSpec& scenario, std::uint64_t trial_seed, std::string condition,
              int index)
     : scenario_(scenario), lighting_(scenario.lighting) {
-  // Draw what varies, in a fixed order, from the trial's own stream.
-  Draws draws(sensors::deriveStreamKey(trial_seed, "scenario"));
-  const spec::RandomisationSpec& r = scenario_.randomise;
+  // Everything random about the set-up is drawn in one place; here it is only applied.
+  const TrialDraws draws = drawTrial(scenario_, trial_seed);
   spec::WorldSpec world_spec = scenario_.world;
-  const double half_free = 0.5 * world_spec.corridor.width_m - world_spec.skirting.thickness_m;
-  for (auto& box : world_spec.boxes) {
-    const double reach = 0.5 * std::hypot(box.size_m[0], box.size_m[1]);
-    box.x_m = std::clamp(box.x_m + draws.symmetric(r.box_jitter_m), reach,
-                         world_spec.corridor.length_m - reach);
-    const double y_limit = std::max(0.0, half_free - reach);
-    box.y_m = std::clamp(box.y_m + draws.symmetric(r.box_jitter_m), -y_limit, y_limit);
+  for (std::size_t i = 0; i < world_spec.boxes.size(); ++i) {
+    world_spec.boxes[i].x_m = draws.boxes[i].x_m;
+    world_spec.boxes[i].y_m = draws.boxes[i].y_m;
   }
-  nav::Pose2 start = scenario_.start;
-  start.x_m += draws.symmetric(r.start_x_jitter_m);
-  start.y_m += draws.symmetric(r.start_y_jitter_m);
-  start.yaw_rad += draws.symmetric(r.heading_jitter_rad);
-  if (r.sun_azimuth)
-    lighting_.sun_azimuth_rad = draws.uniform(r.sun_azimuth_rad.min, r.sun_azimuth_rad.max);
-  if (r.sun_elevation)
-    lighting_.sun_elevation_rad = draws.uniform(r.sun_elevation_rad.min, r.sun_elevation_rad.max);
+  const nav::Pose2& start = draws.start;
+  if (draws.sun_azimuth_rad) lighting_.sun_azimuth_rad = *draws.sun_azimuth_rad;
+  if (draws.sun_elevation_rad) lighting_.sun_elevation_rad = *draws.sun_elevation_rad;
 
   physics::PhysicsParams physics;
   physics.dt_s = scenario_.physics_dt_s;

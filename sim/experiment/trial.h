@@ -28,7 +28,8 @@ struct TrialFaults {
 /// numerical error). Everything random is drawn from the trial seed.
 class Trial {
  public:
-  /// Sets up the trial: draws the randomised start, boxes and sun from `trial_seed`.
+  /// Sets up the trial with the randomised start, boxes and sun that drawTrial(scenario,
+  /// trial_seed) gives; the Kinect's noise comes from the same seed, frame by frame.
   Trial(const spec::ScenarioSpec& scenario, std::uint64_t trial_seed, std::string condition = "",
         int index = 0);
   ~Trial();
