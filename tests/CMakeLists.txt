@@ -44,6 +44,7 @@ corridor_test(sim_tests
     sim/experiment/study_report_test.cpp
     sim/experiment/trial_draws_test.cpp
     sim/experiment/trial_faults_test.cpp
+    sim/experiment/trial_outcome_test.cpp
     sim/experiment/trial_record_json_test.cpp
     sim/experiment/trial_test.cpp
     sim/geometry/exact_box_test.cpp

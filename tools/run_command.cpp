@@ -60,7 +60,7 @@ int runTrialCommand(const RunOptions& options, std::ostream& out, std::ostream& 
     }
     sim::experiment::writeFileAtomically((dir / "trajectory.csv").string(), csv.str());
     // The trial stands at its end: for a failure, the chase view shows the moment it failed.
-    const bool failed = r.outcome != "success";
+    const bool failed = r.outcome != sim::experiment::TrialOutcome::kSuccess;
     try {
       sim::render::GlCanvas canvas;
       sim::render::trialTopView(canvas, trial).writePng((dir / "top.png").string());
@@ -75,7 +75,7 @@ int runTrialCommand(const RunOptions& options, std::ostream& out, std::ostream& 
     }
   }
   // A failed traversal is a result, not an error: 1, apart from bad input's 2.
-  return r.outcome == "success" ? 0 : 1;
+  return r.outcome == sim::experiment::TrialOutcome::kSuccess ? 0 : 1;
 }
 
 }  // namespace corridor::tools

@@ -370,7 +370,7 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
   sim::experiment::writeFileAtomically((dir / "timing.json").string(), timing.dump(2) + "\n");
   std::filesystem::remove(dir / kJournal);  // trials.jsonl now holds every finished trial
   int successes = 0;
-  for (const auto& r : records) successes += r.outcome == "success" ? 1 : 0;
+  for (const auto& r : records) successes += r.outcome == sim::experiment::TrialOutcome::kSuccess;
   out << study.name << ": " << successes << " of " << records.size() << " trials succeeded\n";
   out << "wrote trials.jsonl, summary.csv, report.md, study.json, timing.json";
   if (!study.sweep_axis.empty()) out << ", sweep.png";

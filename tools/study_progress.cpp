@@ -24,7 +24,7 @@ StudyProgress::StudyProgress(int total, std::ostream& out, bool terminal)
 
 void StudyProgress::trialDone(const sim::experiment::TrialRecord& record, double elapsed_s) {
   ++done_;
-  if (record.outcome == "success") ++successes_;
+  if (record.outcome == sim::experiment::TrialOutcome::kSuccess) ++successes_;
   const double left_s = elapsed_s / done_ * (total_ - done_);
   const std::string counts = "[" + std::to_string(done_) + "/" + std::to_string(total_) + "] ";
   const std::string tally =

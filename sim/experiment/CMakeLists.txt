@@ -8,6 +8,7 @@ add_library(corridor_experiment
   study_report.cpp
   trial.cpp
   trial_draws.cpp
+  trial_outcome.cpp
   trial_record_json.cpp
 )
 target_include_directories(corridor_experiment PUBLIC ${PROJECT_SOURCE_DIR})

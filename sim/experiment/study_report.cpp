@@ -91,7 +91,7 @@ std::vector<ConditionSummary> summarise(const std::vector<TrialRecord>& records,
     ConditionSummary& s = summaries[it->second];
     Sums& sum = sums[it->second];
     ++s.trials;
-    if (r.outcome == "success") {
+    if (r.outcome == TrialOutcome::kSuccess) {
       ++s.successes;
       sum.time_success += r.time_s;
     } else {
@@ -182,8 +182,8 @@ std::string reportMarkdown(const std::string& study_name,
     md += "| condition | reason | count |\n|---|---|---|\n";
     for (const auto& s : summaries) {
       for (const auto& [reason, count] : s.failures) {
-        md += "| " + markdownCell(s.name) + " | " + markdownCell(reason) + " | " +
-              std::to_string(count) + " |\n";
+        md += "| " + markdownCell(s.name) + " | " + markdownCell(std::string(name(reason))) +
+              " | " + std::to_string(count) + " |\n";
       }
     }
   } else {

@@ -21,11 +21,11 @@ struct ConditionSummary {
   spec::PaperCount paper;       ///< the paper's count, or none
   double fisher_p =
       0.0;  ///< two-sided Fisher exact p, simulated vs paper; NaN without a paper count
-  std::map<std::string, int> failures;  ///< failure reason (TrialRecord::outcome) -> count
-  double mean_time_s_success = 0.0;     ///< mean end time of the successful trials; NaN if none
-  double mean_dropout_fraction = 0.0;   ///< over all trials; NaN for no trials
-  double mean_min_clearance_m = 0.0;    ///< over all trials; NaN for no trials
-  std::optional<double> sweep_value;    ///< the condition's place on a sweep study's axis
+  TrialOutcomeCounts failures;         ///< failure reason (TrialRecord::outcome) -> count, by name
+  double mean_time_s_success = 0.0;    ///< mean end time of the successful trials; NaN if none
+  double mean_dropout_fraction = 0.0;  ///< over all trials; NaN for no trials
+  double mean_min_clearance_m = 0.0;   ///< over all trials; NaN for no trials
+  std::optional<double> sweep_value;   ///< the condition's place on a sweep study's axis
 };
 
 /// Summarises `records` per condition, in `condition_order` (a condition with no records gets

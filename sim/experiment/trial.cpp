@@ -123,7 +123,7 @@ double Trial::clearance() const {
   return nearest;
 }
 
-void Trial::finish(const std::string& outcome, const std::string& body) {
+void Trial::finish(TrialOutcome outcome, const std::string& body) {
   finished_ = true;
   record_.outcome = outcome;
   record_.collision_body = body;
@@ -145,7 +145,7 @@ void Trial::judge() {
   if (!std::isfinite(pose.x_m) || !std::isfinite(pose.y_m) || !std::isfinite(pose.yaw_rad) ||
       !std::isfinite(odometry.x_m) || !std::isfinite(odometry.y_m) ||
       !std::isfinite(odometry.yaw_rad)) {
-    finish("numerical_error");
+    finish(TrialOutcome::kNumericalError);
     return;
   }
   record_.path_length_m += std::hypot(pose.x_m - last_pose_.x_m, pose.y_m - last_pose_.y_m);
@@ -158,11 +158,11 @@ void Trial::judge() {
         break;
       }
     }
-    finish("collision", body);
+    finish(TrialOutcome::kCollision, body);
     return;
   }
   if (robot_->uprightness() < scenario_.success.tipped_uprightness) {
-    finish("tipped");
+    finish(TrialOutcome::kTipped);
     return;
   }
   // Success: every corner of the footprint past the exit line.
@@ -175,7 +175,7 @@ void Trial::judge() {
     }
   }
   if (rearmost > world_->spec().exit_x_m) {
-    finish("success");
+    finish(TrialOutcome::kSuccess);
     return;
   }
   if (pose.x_m > best_progress_x_m_ + scenario_.success.stuck_progress_m) {
@@ -183,11 +183,12 @@ void Trial::judge() {
     last_progress_s_ = time();
   }
   if (time() - last_progress_s_ > scenario_.success.stuck_time_s) {
-    finish("stuck");
+    finish(TrialOutcome::kStuck);
     return;
   }
   // Half a step of slack: the clock is a sum of steps and lands a hair short of round times.
-  if (time() >= scenario_.success.time_limit_s - 0.5 * world_->physics().dt_s) finish("timeout");
+  if (time() >= scenario_.success.time_limit_s - 0.5 * world_->physics().dt_s)
+    finish(TrialOutcome::kTimeout);
 }
 
 bool Trial::step() {

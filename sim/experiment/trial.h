@@ -75,7 +75,7 @@ class Trial {
  private:
   void senseAndDecide();
   void judge();
-  void finish(const std::string& outcome, const std::string& body = "");
+  void finish(TrialOutcome outcome, const std::string& body = "");
   [[nodiscard]] double clearance() const;
 
   spec::ScenarioSpec scenario_;

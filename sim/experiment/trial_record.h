@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/experiment/trial_outcome.h"
+
 namespace corridor::sim::experiment {
 
 /// One sample of a trial's trajectory (ground truth, world frame), recorded at 10 Hz.
@@ -21,9 +23,8 @@ struct TrialRecord {
   int trial = 0;           ///< index within the condition
   std::uint64_t seed = 0;  ///< the trial seed, derived from the study seed, condition and index
   std::string world;       ///< the world's name
-  /// "success", or the failure reason: "collision", "timeout", "stuck", "tipped",
-  /// "numerical_error", "lost_walls".
-  std::string outcome;
+  /// How the trial ended (kRunning until it has).
+  TrialOutcome outcome = TrialOutcome::kRunning;
   std::string collision_body;  ///< for a collision: the body touched
   double time_s = 0.0;         ///< when the trial ended
   double path_length_m = 0.0;

@@ -74,6 +74,17 @@ std::string toString(const Json& j, const std::string& what) {
   return j.get<std::string>();
 }
 
+TrialOutcome toOutcome(const Json& j) {
+  const std::string text = toString(j, "outcome");
+  if (const auto outcome = parseTrialOutcome(text)) return *outcome;
+  // A typo or a newer simulator's outcome: say which names this build knows.
+  std::string known;
+  for (const TrialOutcome o : kTrialOutcomes)
+    known += (known.empty() ? "" : ", ") + std::string(name(o));
+  throw std::runtime_error("outcome: unknown outcome " + Json(text).dump() + " (known: " + known +
+                           ")");
+}
+
 }  // namespace
 
 std::string toJsonLine(const TrialRecord& r) {
@@ -82,7 +93,7 @@ std::string toJsonLine(const TrialRecord& r) {
   j["trial"] = r.trial;
   j["seed"] = r.seed;
   j["world"] = r.world;
-  j["outcome"] = r.outcome;
+  j["outcome"] = name(r.outcome);
   j["collision_body"] = r.collision_body;
   j["time_s"] = number(r.time_s);
   j["path_length_m"] = number(r.path_length_m);
@@ -134,7 +145,7 @@ TrialRecord trialRecordFromJson(const std::string& line) {
   }
   r.seed = j.at("seed").get<std::uint64_t>();
   r.world = toString(j.at("world"), "world");
-  r.outcome = toString(j.at("outcome"), "outcome");
+  r.outcome = toOutcome(j.at("outcome"));
   r.collision_body = toString(j.at("collision_body"), "collision_body");
   r.time_s = toDouble(j.at("time_s"), "time_s");
   r.path_length_m = toDouble(j.at("path_length_m"), "path_length_m");

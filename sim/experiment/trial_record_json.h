@@ -18,7 +18,8 @@ namespace corridor::sim::experiment {
 [[nodiscard]] std::string toJsonLine(const TrialRecord& record);
 
 /// Reads what toJsonLine wrote. Every key must be present, none unknown, each of its type (ints
-/// in range, the seed a non-negative integer). Throws std::runtime_error saying what is wrong.
+/// in range, the seed a non-negative integer, the outcome one of the names of TrialOutcome).
+/// Throws std::runtime_error saying what is wrong.
 [[nodiscard]] TrialRecord trialRecordFromJson(const std::string& line);
 
 /// Reads a JSON-lines file of trial records. An empty file gives none; a missing final newline is

@@ -20,11 +20,21 @@ Rgb solidColour(physics::SolidKind kind) {
   return palette::kWall;
 }
 
-Rgb outcomeColour(std::string_view outcome) {
-  if (outcome == "success") return palette::kSuccess;
-  if (outcome == "collision") return palette::kCollision;
-  if (outcome == "timeout" || outcome == "stuck") return palette::kTimeout;
-  if (outcome == "lost_walls") return palette::kLostWalls;
+Rgb outcomeColour(experiment::TrialOutcome outcome) {
+  switch (outcome) {
+    case experiment::TrialOutcome::kSuccess:
+      return palette::kSuccess;
+    case experiment::TrialOutcome::kCollision:
+      return palette::kCollision;
+    // Neither reached the exit in time (stuck: without moving on for a while): one colour.
+    case experiment::TrialOutcome::kTimeout:
+    case experiment::TrialOutcome::kStuck:
+      return palette::kTimeout;
+    case experiment::TrialOutcome::kRunning:
+    case experiment::TrialOutcome::kTipped:
+    case experiment::TrialOutcome::kNumericalError:
+      return palette::kOtherFailure;
+  }
   return palette::kOtherFailure;
 }
 

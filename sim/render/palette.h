@@ -1,7 +1,6 @@
 #pragma once
 
-#include <string_view>
-
+#include "sim/experiment/trial_outcome.h"
 #include "sim/physics/corridor_solids.h"
 #include "sim/render/rgb_image.h"
 
@@ -29,15 +28,14 @@ inline constexpr Rgb kTextBackground{20, 22, 28};  ///< behind labels
 inline constexpr Rgb kSuccess{30, 150, 60};        ///< trajectory of a successful trial
 inline constexpr Rgb kCollision{220, 30, 30};      ///< trajectory ending in a collision
 inline constexpr Rgb kTimeout{235, 130, 20};       ///< timeout or stuck
-inline constexpr Rgb kLostWalls{170, 50, 200};     ///< lost_walls
-inline constexpr Rgb kOtherFailure{20, 20, 20};    ///< tipped, numerical_error, anything else
+inline constexpr Rgb kOtherFailure{20, 20, 20};    ///< tipped, numerical_error (or still running)
 inline constexpr Rgb kFailureMark{255, 255, 255};  ///< cross at a failure point (outlined)
 }  // namespace palette
 
 /// The colour a kind of solid is drawn in.
 [[nodiscard]] Rgb solidColour(physics::SolidKind kind);
 
-/// The colour of a trajectory by its trial's outcome ("success", "collision", ...).
-[[nodiscard]] Rgb outcomeColour(std::string_view outcome);
+/// The colour of a trajectory by its trial's outcome.
+[[nodiscard]] Rgb outcomeColour(experiment::TrialOutcome outcome);
 
 }  // namespace corridor::sim::render

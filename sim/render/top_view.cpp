@@ -53,7 +53,8 @@ double recessDepth(const spec::WorldSpec& world) {
 }  // namespace
 
 TrajectoryOverlay overlayOf(const experiment::TrialRecord& record) {
-  return {record.trajectory, outcomeColour(record.outcome), record.outcome != "success"};
+  return {record.trajectory, outcomeColour(record.outcome),
+          record.outcome != experiment::TrialOutcome::kSuccess};
 }
 
 void TopViewOptions::validate() const {

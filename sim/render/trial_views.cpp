@@ -22,7 +22,8 @@ std::string fixed(double value, int decimals) {
 std::string outcomeSoFar(const experiment::Trial& trial) {
   const experiment::TrialRecord& r = trial.record();
   if (!trial.finished()) return "running";
-  return r.outcome + (r.collision_body.empty() ? "" : " with " + r.collision_body);
+  return std::string(experiment::name(r.outcome)) +
+         (r.collision_body.empty() ? "" : " with " + r.collision_body);
 }
 
 std::string trialLabel(const experiment::Trial& trial) {
@@ -82,7 +83,7 @@ RgbImage conditionTopView(GlCanvas& canvas, const spec::StudySpec& study,
     Scene scene = sceneOfTrial(first);
     scene.robot.reset();
     std::vector<TrajectoryOverlay> overlays;
-    std::map<std::string, int> outcomes;
+    experiment::TrialOutcomeCounts outcomes;  // listed by name, as the legend shows them
     int trials = 0;
     for (const experiment::TrialRecord& r : records) {
       if (r.condition != condition.name || r.trial < 0 ||
@@ -106,8 +107,9 @@ RgbImage conditionTopView(GlCanvas& canvas, const spec::StudySpec& study,
     }
     if (options.legend.empty()) {
       for (const auto& [outcome, count] : outcomes) {
-        band_options.legend.emplace_back(outcome + " " + std::to_string(count),
-                                         outcomeColour(outcome));
+        band_options.legend.emplace_back(
+            std::string(experiment::name(outcome)) + " " + std::to_string(count),
+            outcomeColour(outcome));
       }
     }
     const RgbImage part = renderTopView(canvas, scene, overlays, band_options);

@@ -7,14 +7,16 @@
 namespace corridor::tools {
 namespace {
 
-sim::experiment::TrialRecord record(const std::string& outcome, int trial) {
+using sim::experiment::TrialOutcome;
+
+sim::experiment::TrialRecord record(TrialOutcome outcome, int trial) {
   sim::experiment::TrialRecord r;
   r.condition = "night";
   r.trial = trial;
   r.world = "paper_corridor";
   r.outcome = outcome;
   r.time_s = 21.3;
-  if (outcome == "collision") r.collision_body = "box_on_path";
+  if (outcome == TrialOutcome::kCollision) r.collision_body = "box_on_path";
   return r;
 }
 
@@ -29,14 +31,14 @@ TEST(ShortDuration, ReadsAtAGlance) {
 TEST(StudyProgress, OneLinePerTrialOffATerminalWithCountsAndEta) {
   std::ostringstream out;
   StudyProgress progress(4, out, false);
-  progress.trialDone(record("success", 0), 10.0);
-  progress.trialDone(record("collision", 1), 20.0);
+  progress.trialDone(record(TrialOutcome::kSuccess, 0), 10.0);
+  progress.trialDone(record(TrialOutcome::kCollision, 1), 20.0);
   EXPECT_EQ(out.str(),
             "[1/4] night #0 (paper_corridor): success at 21.3 s; 1 successes, ETA 30s\n"
             "[2/4] night #1 (paper_corridor): collision with box_on_path at 21.3 s; "
             "1 successes, ETA 20s\n");
-  progress.trialDone(record("success", 2), 30.0);
-  progress.trialDone(record("stuck", 3), 125.0);
+  progress.trialDone(record(TrialOutcome::kSuccess, 2), 30.0);
+  progress.trialDone(record(TrialOutcome::kStuck, 3), 125.0);
   EXPECT_NE(out.str().find("[4/4] night #3 (paper_corridor): stuck at 21.3 s; 2 successes, "
                            "done in 2m05s\n"),
             std::string::npos)
@@ -50,8 +52,8 @@ TEST(StudyProgress, OneLinePerTrialOffATerminalWithCountsAndEta) {
 TEST(StudyProgress, OnATerminalOneLineIsRewrittenAndEndedOnce) {
   std::ostringstream out;
   StudyProgress progress(3, out, true);
-  progress.trialDone(record("success", 0), 5.0);
-  progress.trialDone(record("timeout", 1), 10.0);
+  progress.trialDone(record(TrialOutcome::kSuccess, 0), 5.0);
+  progress.trialDone(record(TrialOutcome::kTimeout, 1), 10.0);
   progress.finish();
   EXPECT_EQ(out.str(), "\r\033[K[1/3] 1 successes, ETA 10s\r\033[K[2/3] 1 successes, ETA 5s\n");
 }

@@ -35,7 +35,8 @@ TEST_P(EmptyCorridor, IsTraversedWithoutTouchingAnything) {
   scenario.world.boxes.clear();
   experiment::Trial trial(scenario, 3);
   const experiment::TrialRecord& r = trial.run();
-  EXPECT_EQ(r.outcome, "success") << r.collision_body << " at " << r.time_s << " s";
+  EXPECT_EQ(r.outcome, experiment::TrialOutcome::kSuccess)
+      << r.collision_body << " at " << r.time_s << " s";
   // Success means no Bullet body touched anything. The clearance is that of the ARIA bounding
   // box, bumpers included, which is larger than the bodies. Beside the pillars of the wide
   // corridor ND turns the robot in place (low safety) and the box's corner sweeps to within
@@ -72,7 +73,8 @@ TEST(Fig7Box, IsPassedOnTheLeftAndTheRobotReturnsToTheReferenceLine) {
   const spec::BoxSpec on_path = *box;
   experiment::Trial trial(scenario, 5);
   const experiment::TrialRecord& r = trial.run();
-  ASSERT_EQ(r.outcome, "success") << r.collision_body << " at " << r.time_s << " s";
+  ASSERT_EQ(r.outcome, experiment::TrialOutcome::kSuccess)
+      << r.collision_body << " at " << r.time_s << " s";
 
   // Beside the box the robot is well to the left of the line: it turned left around it.
   double left_of_line_at_box = -1.0;
@@ -110,7 +112,9 @@ TEST(BlockedCorridor, EndsStuckOrInCollision) {
   scenario.success.time_limit_s = 40.0;
   experiment::Trial trial(scenario, 9);
   const experiment::TrialRecord& r = trial.run();
-  EXPECT_TRUE(r.outcome == "stuck" || r.outcome == "collision") << r.outcome;
+  EXPECT_TRUE(r.outcome == experiment::TrialOutcome::kStuck ||
+              r.outcome == experiment::TrialOutcome::kCollision)
+      << r.outcome;
   EXPECT_LT(r.time_s, 40.0);
   ASSERT_FALSE(r.trajectory.empty());
   EXPECT_LT(r.trajectory.back().x_m, 4.0);

@@ -10,7 +10,9 @@
 namespace corridor::sim {
 namespace {
 
-experiment::TrialRecord trial(const std::string& condition, int index, const std::string& outcome,
+using experiment::TrialOutcome;
+
+experiment::TrialRecord trial(const std::string& condition, int index, TrialOutcome outcome,
                               double time_s = 30.0, double clearance_m = 0.2,
                               double dropout = 0.1) {
   experiment::TrialRecord r;
@@ -27,15 +29,19 @@ experiment::TrialRecord trial(const std::string& condition, int index, const std
 std::vector<experiment::TrialRecord> tableOne() {
   std::vector<experiment::TrialRecord> records;
   for (int i = 0; i < 30; ++i) {
-    records.push_back(trial("daylight", i, i < 27 ? "success" : (i < 29 ? "collision" : "timeout"),
-                            20.0 + i, 0.1 + 0.01 * i, 0.05));
+    const TrialOutcome outcome = i < 27   ? TrialOutcome::kSuccess
+                                 : i < 29 ? TrialOutcome::kCollision
+                                          : TrialOutcome::kTimeout;
+    records.push_back(trial("daylight", i, outcome, 20.0 + i, 0.1 + 0.01 * i, 0.05));
   }
   for (int i = 0; i < 30; ++i) {
-    records.push_back(
-        trial("direct_sunlight", i, i < 3 ? "success" : "lost_walls", 40.0, 0.3, 0.5));
+    records.push_back(trial("direct_sunlight", i,
+                            i < 3 ? TrialOutcome::kSuccess : TrialOutcome::kStuck, 40.0, 0.3, 0.5));
   }
   for (int i = 0; i < 30; ++i) {
-    records.push_back(trial("night", i, i == 7 || i == 9 ? "stuck" : "success", 25.0, 0.2, 0.0));
+    records.push_back(trial("night", i,
+                            i == 7 || i == 9 ? TrialOutcome::kStuck : TrialOutcome::kSuccess, 25.0,
+                            0.2, 0.0));
   }
   return records;
 }
@@ -55,7 +61,8 @@ TEST(StudyReport, SummariseCountsRatesAndComparesWithThePaper) {
   EXPECT_NEAR(s[0].wilson95.high, 0.965400111252666, 1e-12);
   EXPECT_EQ(s[0].paper.successes, 27);
   EXPECT_DOUBLE_EQ(s[0].fisher_p, 1.0);
-  EXPECT_EQ(s[0].failures, (std::map<std::string, int>{{"collision", 2}, {"timeout", 1}}));
+  EXPECT_EQ(s[0].failures, (experiment::TrialOutcomeCounts{{TrialOutcome::kCollision, 2},
+                                                           {TrialOutcome::kTimeout, 1}}));
   // Successful trials are 0..26, ending at 20 + i s: mean 33 s.
   EXPECT_DOUBLE_EQ(s[0].mean_time_s_success, 33.0);
   // Clearance 0.1 + 0.01 i over i = 0..29: mean 0.245 m.
@@ -63,9 +70,9 @@ TEST(StudyReport, SummariseCountsRatesAndComparesWithThePaper) {
   EXPECT_NEAR(s[0].mean_dropout_fraction, 0.05, 1e-12);
 
   EXPECT_EQ(s[1].successes, 3);
-  EXPECT_EQ(s[1].failures, (std::map<std::string, int>{{"lost_walls", 27}}));
+  EXPECT_EQ(s[1].failures, (experiment::TrialOutcomeCounts{{TrialOutcome::kStuck, 27}}));
   EXPECT_EQ(s[2].successes, 28);
-  EXPECT_EQ(s[2].failures, (std::map<std::string, int>{{"stuck", 2}}));
+  EXPECT_EQ(s[2].failures, (experiment::TrialOutcomeCounts{{TrialOutcome::kStuck, 2}}));
 }
 
 TEST(StudyReport, FisherComparesTheSimulationWithThePaper) {
@@ -88,7 +95,7 @@ TEST(StudyReport, ConditionWithoutTrialsHasNaNMeans) {
 }
 
 TEST(StudyReport, SummariseRejectsWhatIsNotInTheStudy) {
-  EXPECT_THROW((void)experiment::summarise({trial("dusk", 0, "success")}, kOrder, {}),
+  EXPECT_THROW((void)experiment::summarise({trial("dusk", 0, TrialOutcome::kSuccess)}, kOrder, {}),
                std::invalid_argument);
   EXPECT_THROW((void)experiment::summarise({}, {"a", "a"}, {}), std::invalid_argument);
   EXPECT_THROW((void)experiment::summarise({}, kOrder, {{"daylite", {27, 30}}}),
@@ -96,7 +103,7 @@ TEST(StudyReport, SummariseRejectsWhatIsNotInTheStudy) {
   EXPECT_THROW((void)experiment::summarise({}, kOrder, {{"daylight", {31, 30}}}),
                std::invalid_argument);
   try {
-    (void)experiment::summarise({trial("dusk", 4, "success")}, kOrder, {});
+    (void)experiment::summarise({trial("dusk", 4, TrialOutcome::kSuccess)}, kOrder, {});
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("\"dusk\""), std::string::npos) << e.what();
   }
@@ -151,7 +158,7 @@ TEST(StudyReport, MarkdownReportSetsTheResultsBesideThePaper) {
   auto records = tableOne();
   // Make direct sunlight succeed every time, so its p-value is tiny.
   for (auto& r : records) {
-    if (r.condition == "direct_sunlight") r.outcome = "success";
+    if (r.condition == "direct_sunlight") r.outcome = TrialOutcome::kSuccess;
   }
   const auto s = experiment::summarise(records, kOrder,
                                        {{"daylight", {27, 30}}, {"direct_sunlight", {3, 30}}});
@@ -177,10 +184,33 @@ TEST(StudyReport, MarkdownReportSetsTheResultsBesideThePaper) {
       "![daylight](daylight.png)\n");
 }
 
+TEST(StudyReport, MarkdownListsFailureReasonsAlphabeticallyByName) {
+  // As when the reasons were strings in a std::map: not in TrialOutcome's order of declaration.
+  std::vector<experiment::TrialRecord> records;
+  int i = 0;
+  for (const TrialOutcome outcome :
+       {TrialOutcome::kTipped, TrialOutcome::kTimeout, TrialOutcome::kNumericalError,
+        TrialOutcome::kStuck, TrialOutcome::kCollision, TrialOutcome::kTimeout}) {
+    records.push_back(trial("a", i++, outcome));
+  }
+  const std::string md =
+      experiment::reportMarkdown("r", experiment::summarise(records, {"a"}, {}), {});
+  EXPECT_NE(md.find("| condition | reason | count |\n"
+                    "|---|---|---|\n"
+                    "| a | collision | 1 |\n"
+                    "| a | numerical_error | 1 |\n"
+                    "| a | stuck | 1 |\n"
+                    "| a | timeout | 2 |\n"
+                    "| a | tipped | 1 |\n"),
+            std::string::npos)
+      << md;
+}
+
 TEST(StudyReport, MarkdownPValuesHaveThreeSignificantDigits) {
   // 7/12 vs the paper's 2/10 gives p = 32/323 = 0.0990712...
   std::vector<experiment::TrialRecord> records;
-  for (int i = 0; i < 12; ++i) records.push_back(trial("a", i, i < 7 ? "success" : "timeout"));
+  for (int i = 0; i < 12; ++i)
+    records.push_back(trial("a", i, i < 7 ? TrialOutcome::kSuccess : TrialOutcome::kTimeout));
   const auto s = experiment::summarise(records, {"a"}, {{"a", {2, 10}}});
   const std::string md = experiment::reportMarkdown("p", s, {});
   EXPECT_NE(md.find("| a | 7/12 | 0.583 | [0.320, 0.807] | 2/10 | 0.200 | 0.0991 |\n"),
@@ -189,7 +219,7 @@ TEST(StudyReport, MarkdownPValuesHaveThreeSignificantDigits) {
 }
 
 TEST(StudyReport, MarkdownWithoutFailuresSaysSo) {
-  const auto s = experiment::summarise({trial("a", 0, "success")}, {"a"}, {});
+  const auto s = experiment::summarise({trial("a", 0, TrialOutcome::kSuccess)}, {"a"}, {});
   const std::string md = experiment::reportMarkdown("ok", s, {});
   EXPECT_NE(md.find("## Failure reasons\n\nNo failures.\n"), std::string::npos) << md;
   EXPECT_EQ(md.back(), '\n');

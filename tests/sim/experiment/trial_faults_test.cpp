@@ -6,13 +6,14 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <set>
 #include <string>
 
 #include "sim/experiment/trial.h"
 
 namespace corridor::sim {
 namespace {
+
+using experiment::TrialOutcome;
 
 const std::string kScenarios = std::string(CORRIDOR_SOURCE_DIR) + "/scenarios/";
 
@@ -24,9 +25,7 @@ spec::ScenarioSpec shortTrial(double seconds) {
 }
 
 void expectNamedEnd(const experiment::TrialRecord& r) {
-  static const std::set<std::string> kOutcomes = {"success", "collision", "timeout",
-                                                  "stuck",   "tipped",    "numerical_error"};
-  EXPECT_EQ(kOutcomes.count(r.outcome), 1u) << r.outcome;
+  EXPECT_NE(r.outcome, TrialOutcome::kRunning);
 }
 
 TEST(TrialFaults, FramesWithNoDepthStopTheRobotAndTheTrialEndsStuck) {
@@ -36,7 +35,7 @@ TEST(TrialFaults, FramesWithNoDepthStopTheRobotAndTheTrialEndsStuck) {
                    },
                    {}});
   const experiment::TrialRecord& r = trial.run();
-  EXPECT_EQ(r.outcome, "stuck");
+  EXPECT_EQ(r.outcome, TrialOutcome::kStuck);
   EXPECT_EQ(r.frames_no_floor, r.frames);
   EXPECT_LT(r.time_s, 20.0);
   EXPECT_LT(r.path_length_m, 1.0) << "a blind robot stops";
@@ -52,7 +51,7 @@ TEST(TrialFaults, FramesWithOneValidPixelEndNamed) {
                    {}});
   const experiment::TrialRecord& r = trial.run();
   expectNamedEnd(r);
-  EXPECT_NE(r.outcome, "success");
+  EXPECT_NE(r.outcome, TrialOutcome::kSuccess);
   EXPECT_EQ(r.frames_no_floor, r.frames);
 }
 
@@ -62,7 +61,8 @@ TEST(TrialFaults, NanOdometryStopsTheRobotWithoutPoisoningThePhysics) {
                      if (t > 2.0) pose.x_m = std::numeric_limits<double>::quiet_NaN();
                    }});
   const experiment::TrialRecord& r = trial.run();
-  EXPECT_EQ(r.outcome, "stuck");  // the navigator stops on bad odometry; the body stays finite
+  EXPECT_EQ(r.outcome,
+            TrialOutcome::kStuck);  // the navigator stops on bad odometry; the body stays finite
   EXPECT_EQ(trial.navigation().status, nav::NavStatus::kBadOdometry);
   ASSERT_FALSE(r.trajectory.empty());
   EXPECT_TRUE(std::isfinite(r.trajectory.back().x_m));
@@ -75,7 +75,7 @@ TEST(TrialFaults, ARobotKnockedOverEndsTipped) {
   // A hard shove about the robot's forward axis: rolls a 14 kg Pioneer onto its side.
   trial.pushRobot({0.0, 0.0, 20.0}, {15.0, 0.0, 0.0});
   const experiment::TrialRecord& r = trial.run();
-  EXPECT_EQ(r.outcome, "tipped");
+  EXPECT_EQ(r.outcome, TrialOutcome::kTipped);
   EXPECT_LT(r.time_s, 4.0);
 }
 
@@ -96,7 +96,7 @@ TEST(TrialFaults, ACameraFacingAWallInsideTheMinimumRangeEndsNamed) {
   EXPECT_EQ(valid, 0) << "everything in view is closer than 0.5 m";
   const experiment::TrialRecord& r = trial.run();
   // Blind from the first frame, the robot stays where it is rather than drive into the wall.
-  EXPECT_EQ(r.outcome, "stuck") << r.collision_body;
+  EXPECT_EQ(r.outcome, TrialOutcome::kStuck) << r.collision_body;
   const nav::NavStatus last = trial.navigation().status;
   EXPECT_TRUE(last == nav::NavStatus::kBlind || last == nav::NavStatus::kLostWalls)
       << nav::name(last);

@@ -25,7 +25,7 @@ experiment::TrialRecord sampleRecord() {
   r.trial = 17;
   r.seed = 0xFEDCBA9876543210ULL;  // above 2^63: must not pass through a double or int64
   r.world = "paper_corridor";
-  r.outcome = "collision";
+  r.outcome = experiment::TrialOutcome::kCollision;
   r.collision_body = "box_1";
   r.time_s = 12.3;
   r.path_length_m = 0.1 + 0.2;  // not the double nearest 0.3: needs 17 digits
@@ -117,7 +117,7 @@ TEST(TrialRecordJson, LineHasTheKeysInTheFixedOrderOnOneLine) {
   r.trial = 2;
   r.seed = 7;
   r.world = "w";
-  r.outcome = "success";
+  r.outcome = experiment::TrialOutcome::kSuccess;
   r.time_s = 1.5;
   r.trajectory = {{0.0, 1.0, 2.0, 0.25}};
   EXPECT_EQ(experiment::toJsonLine(r),
@@ -231,6 +231,33 @@ TEST(TrialRecordJson, BadLinesSayWhatIsWrong) {
             std::string::npos);
 }
 
+TEST(TrialRecordJson, AnUnknownOutcomeIsRefusedNamingTheKnownOnes) {
+  const std::string good = experiment::toJsonLine(sampleRecord());
+  for (const char* outcome : {"lost_walls", "Collision", ""}) {
+    const std::string error = errorOf([&] {
+      (void)experiment::trialRecordFromJson(replaced(
+          good, "\"outcome\":\"collision\"", "\"outcome\":\"" + std::string(outcome) + "\""));
+    });
+    EXPECT_NE(error.find("outcome: unknown outcome \"" + std::string(outcome) +
+                         "\" (known: running, "
+                         "success, collision, timeout, stuck, tipped, numerical_error)"),
+              std::string::npos)
+        << error;
+  }
+}
+
+TEST(TrialRecordJson, EveryOutcomeRoundTripsAsItsName) {
+  for (const experiment::TrialOutcome outcome : experiment::kTrialOutcomes) {
+    experiment::TrialRecord r = sampleRecord();
+    r.outcome = outcome;
+    const std::string line = experiment::toJsonLine(r);
+    EXPECT_NE(line.find("\"outcome\":\"" + std::string(experiment::name(outcome)) + "\","),
+              std::string::npos)
+        << line;
+    EXPECT_EQ(experiment::trialRecordFromJson(line).outcome, outcome);
+  }
+}
+
 TEST(TrialRecordJson, InvalidUtf8IsRefusedOnWriting) {
   experiment::TrialRecord r = sampleRecord();
   r.world = "corridor\xff";
@@ -241,7 +268,7 @@ TEST_F(TrialRecordJsonFiles, AppendedLinesReadBackInOrder) {
   const std::string path = (dir_ / "trials.jsonl").string();
   experiment::TrialRecord a = sampleRecord(), b = sampleRecord();
   b.trial = 18;
-  b.outcome = "success";
+  b.outcome = experiment::TrialOutcome::kSuccess;
   {
     std::ofstream out(path);
     experiment::appendTrialLine(out, a);

@@ -4,7 +4,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <set>
 #include <string>
 
 #include "sim/experiment/study.h"
@@ -95,10 +94,9 @@ spec::ScenarioSpec shortScenario(double seconds) {
 TEST(Trial, RecordsAtTheirRatesAndEndsWithANamedOutcome) {
   experiment::Trial trial(shortScenario(2.0), 7);
   const experiment::TrialRecord& r = trial.run();
-  const std::set<std::string> outcomes = {"success", "collision", "timeout",
-                                          "stuck",   "tipped",    "numerical_error"};
-  EXPECT_EQ(outcomes.count(r.outcome), 1u) << r.outcome;
-  EXPECT_EQ(r.outcome, "timeout");  // 2 s is far too short to traverse 13 m
+  EXPECT_NE(r.outcome, experiment::TrialOutcome::kRunning);
+  EXPECT_EQ(r.outcome,
+            experiment::TrialOutcome::kTimeout);  // 2 s is far too short to traverse 13 m
   EXPECT_NEAR(r.time_s, 2.0, 1e-6);
   EXPECT_EQ(r.frames, 60);              // 30 Hz
   EXPECT_EQ(r.trajectory.size(), 21u);  // 10 Hz, both ends

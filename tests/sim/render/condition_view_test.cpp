@@ -15,7 +15,7 @@ namespace {
 const std::string kSource = CORRIDOR_SOURCE_DIR;
 
 experiment::TrialRecord straightTrial(const std::string& condition, int index, double y_m,
-                                      const std::string& outcome) {
+                                      experiment::TrialOutcome outcome) {
   experiment::TrialRecord r;
   r.condition = condition;
   r.trial = index;
@@ -30,11 +30,11 @@ TEST(ConditionTopView, DrawsEachWorldsTrialsInItsOwnBand) {
   ASSERT_EQ(study.worlds.size(), 3u);
   const spec::StudyCondition& condition = study.conditions.front();
   const std::vector<experiment::TrialRecord> records = {
-      straightTrial(condition.name, 0, 0.3, "success"),
-      straightTrial(condition.name, 1, -0.2, "collision"),
-      straightTrial(condition.name, 2, 0.0, "timeout"),
-      straightTrial(condition.name, 3, -0.5, "success"),
-      straightTrial("some_other_condition", 2, 0.5, "collision"),
+      straightTrial(condition.name, 0, 0.3, experiment::TrialOutcome::kSuccess),
+      straightTrial(condition.name, 1, -0.2, experiment::TrialOutcome::kCollision),
+      straightTrial(condition.name, 2, 0.0, experiment::TrialOutcome::kTimeout),
+      straightTrial(condition.name, 3, -0.5, experiment::TrialOutcome::kSuccess),
+      straightTrial("some_other_condition", 2, 0.5, experiment::TrialOutcome::kCollision),
   };
   TopViewOptions options;
   options.width_px = 480;
