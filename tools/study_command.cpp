@@ -272,7 +272,7 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
   p.folder->finish(records, report_lines);
   sim::io::writeFileAtomically((dir / "timing.json").string(), timing.dump(2) + "\n");
   int successes = 0;
-  for (const auto& r : records) successes += r.outcome == "success" ? 1 : 0;
+  for (const auto& r : records) successes += r.outcome == sim::experiment::TrialOutcome::kSuccess;
   out << p.study.name << ": " << successes << " of " << records.size() << " trials succeeded\n";
   out << "wrote trials.jsonl, summary.csv, report.md, study.json, timing.json";
   if (!p.study.sweep_axis.empty()) out << ", sweep.png";

@@ -9,6 +9,8 @@ add_library(corridor_experiment
   study_folder.cpp
   study_report.cpp
   trial.cpp
+  trial_draws.cpp
+  trial_outcome.cpp
   trial_record_json.cpp
 )
 target_include_directories(corridor_experiment PUBLIC ${PROJECT_SOURCE_DIR})

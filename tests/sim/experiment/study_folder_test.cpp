@@ -51,7 +51,8 @@ class StudyFolderTest : public ::testing::Test {
     r.trial = trial;
     r.seed = experiment::trialSeed(study_.seed, condition, trial);
     r.world = "w";
-    r.outcome = trial % 2 == 0 ? "success" : "collision";
+    r.outcome =
+        trial % 2 == 0 ? experiment::TrialOutcome::kSuccess : experiment::TrialOutcome::kCollision;
     r.time_s = 1.0 + trial;
     return r;
   }
