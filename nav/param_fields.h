@@ -32,16 +32,18 @@ enum class Unit {
   kRadians,              ///< rad, written in degrees (keys ending in _deg)
   kDegrees,              ///< deg
   kMetresPerSecond,      ///< m/s
-  kRadiansPerSecond,     ///< rad/s, written as held
+  kRadiansPerSecond,     ///< rad/s, written in deg/s (keys ending in _deg_s)
   kHertz,                ///< 1/s
   kPixels,               ///< px
   kWattsPerSquareMetre,  ///< W/m^2
 };
 
 /// The factor from the unit a field is written in (files, messages) to the unit it is held in:
-/// angles are held in radians and written in degrees, everything else is written as held.
+/// angles and turn rates are held in radians and written in degrees, everything else is written
+/// as held.
 [[nodiscard]] constexpr double heldPerWritten(Unit unit) {
-  return unit == Unit::kRadians ? std::numbers::pi / 180.0 : 1.0;
+  return unit == Unit::kRadians || unit == Unit::kRadiansPerSecond ? std::numbers::pi / 180.0
+                                                                    : 1.0;
 }
 
 /// The values a number field accepts: finite ones within an interval, in the unit it is held in.

@@ -19,7 +19,6 @@ struct VelocityParams {
   requires FieldsOf<Self, VelocityParams>
   static void fields(Self& self, V& v) {
     v.number("max_linear_mps", self.max_linear_mps, Unit::kMetresPerSecond, Bounds::above(0.0));
-    // Files have always given w_max under this key in rad/s, as held (no degree conversion).
     v.number("max_angular_deg_s", self.max_angular_radps, Unit::kRadiansPerSecond,
              Bounds::above(0.0));
     v.number("security_distance_m", self.security_distance_m, Unit::kMetres, Bounds::above(0.0),

@@ -263,7 +263,7 @@ TEST(ParamFields, BoundsDescribeThemselvesAsTheLoadersDo) {
   EXPECT_EQ(describe(Bounds::finite(), Unit::kNone, false), "must be finite");
   EXPECT_EQ(describe(Bounds::open(0.0, kPi / 4), Unit::kRadians, false), "must lie in (0, 45)");
   EXPECT_EQ(heldPerWritten(Unit::kRadians), kPi / 180.0);
-  EXPECT_EQ(heldPerWritten(Unit::kRadiansPerSecond), 1.0);
+  EXPECT_EQ(heldPerWritten(Unit::kRadiansPerSecond), kPi / 180.0);  // max_angular_deg_s
   EXPECT_EQ(heldPerWritten(Unit::kMetres), 1.0);
 }
 

@@ -132,7 +132,7 @@ TEST(ScenarioSpec, ParameterFieldsReadEveryKindOfKey) {
       "  stop_when_lost: false\n"
       "  follow_wall: {side: left, perpendicular_angle_deg: 60}\n"
       "  nd: {sectors: 90}\n"
-      "  velocity: {max_angular_deg_s: 0.5}\n"
+      "  velocity: {max_angular_deg_s: 57.29577951308232}\n"
       "  perception: {floor_normal_tolerance_deg: 7, lines: {n_rho: 300}, grid: {log_odds_hit: "
       "0.7}}\n";
   const spec::ScenarioSpec s = spec::parseScenarioSpec(text, kScenarios + "inline.yaml");
@@ -147,8 +147,8 @@ TEST(ScenarioSpec, ParameterFieldsReadEveryKindOfKey) {
   EXPECT_EQ(s.navigation.follow_wall.perpendicular_angle_rad, 60.0 * kDegToRad);
   EXPECT_EQ(s.navigation.perception.floor_normal_tolerance_rad, 7.0 * kDegToRad);
   EXPECT_EQ(s.navigation.nd.sectors, 90);
-  // max_angular_deg_s has always been taken as written, in rad/s.
-  EXPECT_EQ(s.navigation.velocity.max_angular_radps, 0.5);
+  // The key is in degrees per second: 57.2957795... deg/s is one radian per second.
+  EXPECT_NEAR(s.navigation.velocity.max_angular_radps, 1.0, 1e-12);
   EXPECT_EQ(s.navigation.perception.lines.n_rho, 300);
   EXPECT_EQ(s.navigation.perception.grid.log_odds_hit, 0.7f);
 }
