@@ -41,6 +41,20 @@ void addOverwriteFlag(CLI::App& command, bool& overwrite) {
                    "files are kept");
 }
 
+void addTrialChoiceFlags(CLI::App& command, std::string& scenario_file, std::string& condition,
+                         TrialChoice& choice, const std::string& purpose) {
+  command
+      .add_option("scenario", scenario_file,
+                  "scenario YAML, or a study YAML to " + purpose + " one of its trials")
+      ->required();
+  command.add_option(
+      "--condition", condition,
+      "with a study file: " + purpose + " that condition's trial whose seed is --seed");
+  choice.seed_given =
+      command.add_option("--seed", choice.seed, "trial seed (default: the scenario's)")
+          ->check(wholeSeed());
+}
+
 bool stderrIsTerminal() { return isatty(STDERR_FILENO) != 0; }
 
 }  // namespace corridor::tools

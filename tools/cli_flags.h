@@ -1,9 +1,12 @@
 #pragma once
 
+#include <cstdint>
 #include <functional>
+#include <string>
 
 namespace CLI {
 class App;
+class Option;
 class Validator;
 }  // namespace CLI
 
@@ -28,6 +31,17 @@ const CLI::Validator& wholeSeed();
 /// Adds the `--overwrite` flag every subcommand writing results has, with one help text so that
 /// all say the same rule.
 void addOverwriteFlag(CLI::App& command, bool& overwrite);
+
+/// The seed of the trial a subcommand is to run, when `--seed` was given.
+struct TrialChoice {
+  std::uint64_t seed = 0;
+  CLI::Option* seed_given = nullptr;  ///< true once parsed when --seed was on the command line
+};
+
+/// Adds the flags that name one trial: SCENARIO (a scenario file, or a study file, whose trial
+/// `--condition` and `--seed` pick) and `--seed`. `purpose` ends the help texts ("replay", ...).
+void addTrialChoiceFlags(CLI::App& command, std::string& scenario_file, std::string& condition,
+                         TrialChoice& choice, const std::string& purpose);
 
 /// Whether stderr is a terminal, for a progress line kept up to date rather than one per trial.
 [[nodiscard]] bool stderrIsTerminal();

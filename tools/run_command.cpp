@@ -87,29 +87,20 @@ int runTrialCommand(const RunOptions& options, std::ostream& out, std::ostream& 
 Subcommand addRunCommand(CLI::App& app) {
   struct Flags {
     RunOptions options;
-    std::uint64_t seed = 0;
-    CLI::Option* seed_given = nullptr;
+    TrialChoice choice;
   };
   auto flags = std::make_shared<Flags>();
   RunOptions& o = flags->options;
   auto* command = app.add_subcommand(
       "run", "Run one closed-loop trial; exit 0 when it traversed the corridor, 1 when it failed");
-  command
-      ->add_option("scenario", o.scenario_file,
-                   "scenario YAML, or a study YAML to replay one of its trials")
-      ->required();
-  command->add_option("--condition", o.condition,
-                      "with a study file: replay that condition's trial whose seed is --seed");
-  flags->seed_given =
-      command->add_option("--seed", flags->seed, "trial seed (default: the scenario's)")
-          ->check(wholeSeed());
+  addTrialChoiceFlags(*command, o.scenario_file, o.condition, flags->choice, "replay");
   command->add_option(
       "--out", o.out_dir,
       "write trial.json, trajectory.csv, top.png (and chase.png if it failed) here");
   addOverwriteFlag(*command, o.overwrite);
   command->add_flag("--json", o.json, "print the trial's trials.jsonl object");
   return {command, [flags] {
-            if (*flags->seed_given) flags->options.seed = flags->seed;
+            if (*flags->choice.seed_given) flags->options.seed = flags->choice.seed;
             return runTrialCommand(flags->options, std::cout, std::cerr);
           }};
 }

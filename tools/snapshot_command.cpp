@@ -132,30 +132,21 @@ int runFramesCommand(const FramesOptions& options, std::ostream& out, std::ostre
 Subcommand addSnapshotCommand(CLI::App& app) {
   struct Flags {
     SnapshotOptions options;
-    std::uint64_t seed = 0;
+    TrialChoice choice;
     double at_s = 0.0;
-    CLI::Option* seed_given = nullptr;
     CLI::Option* at_given = nullptr;
   };
   auto flags = std::make_shared<Flags>();
   SnapshotOptions& o = flags->options;
   auto* command = app.add_subcommand(
       "snapshot", "Run a trial to a moment and draw it: top view or chase view, as PNG");
-  command
-      ->add_option("scenario", o.scenario_file,
-                   "scenario YAML, or a study YAML to picture one of its trials")
-      ->required();
-  command->add_option("--condition", o.condition,
-                      "with a study file: that condition's trial whose seed is --seed");
-  flags->seed_given =
-      command->add_option("--seed", flags->seed, "trial seed (default: the scenario's)")
-          ->check(wholeSeed());
+  addTrialChoiceFlags(*command, o.scenario_file, o.condition, flags->choice, "picture");
   command->add_option("--view", o.view, "top or chase")->capture_default_str();
   flags->at_given =
       command->add_option("--at", flags->at_s, "simulated time, s (default: the trial's end)");
   command->add_option("--out", o.out_file, "PNG file to write")->required();
   return {command, [flags] {
-            if (*flags->seed_given) flags->options.seed = flags->seed;
+            if (*flags->choice.seed_given) flags->options.seed = flags->choice.seed;
             if (*flags->at_given) flags->options.at_s = flags->at_s;
             return runSnapshotCommand(flags->options, std::cout, std::cerr);
           }};
@@ -164,28 +155,19 @@ Subcommand addSnapshotCommand(CLI::App& app) {
 Subcommand addFramesCommand(CLI::App& app) {
   struct Flags {
     FramesOptions options;
-    std::uint64_t seed = 0;
-    CLI::Option* seed_given = nullptr;
+    TrialChoice choice;
   };
   auto flags = std::make_shared<Flags>();
   FramesOptions& o = flags->options;
   auto* command = app.add_subcommand(
       "frames",
       "Run a trial to a moment; write that frame's depth.png, cloud.pcd, panel.png, nav.json");
-  command
-      ->add_option("scenario", o.scenario_file,
-                   "scenario YAML, or a study YAML to look into one of its trials")
-      ->required();
-  command->add_option("--condition", o.condition,
-                      "with a study file: that condition's trial whose seed is --seed");
-  flags->seed_given =
-      command->add_option("--seed", flags->seed, "trial seed (default: the scenario's)")
-          ->check(wholeSeed());
+  addTrialChoiceFlags(*command, o.scenario_file, o.condition, flags->choice, "look into");
   command->add_option("--at", o.at_s, "simulated time, s: the last frame by then")->required();
   command->add_option("--out", o.out_dir, "output folder")->required();
   addOverwriteFlag(*command, o.overwrite);
   return {command, [flags] {
-            if (*flags->seed_given) flags->options.seed = flags->seed;
+            if (*flags->choice.seed_given) flags->options.seed = flags->choice.seed;
             return runFramesCommand(flags->options, std::cout, std::cerr);
           }};
 }
