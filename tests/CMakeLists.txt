@@ -41,10 +41,13 @@ corridor_test(sim_tests
     sim/casting/kinect_world_test.cpp
     sim/casting/kinect_light_test.cpp
     sim/experiment/closed_loop_test.cpp
+    sim/experiment/failure_cause_test.cpp
+    sim/experiment/frame_evidence_test.cpp
     sim/experiment/proportion_statistics_test.cpp
     sim/experiment/study_folder_test.cpp
     sim/experiment/study_merge_test.cpp
     sim/experiment/study_report_test.cpp
+    sim/experiment/trial_cause_test.cpp
     sim/experiment/trial_draws_test.cpp
     sim/experiment/trial_faults_test.cpp
     sim/experiment/trial_outcome_test.cpp

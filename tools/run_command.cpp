@@ -29,7 +29,9 @@ void printSummary(std::ostream& out, const sim::spec::ScenarioSpec& scenario,
   out << scenario.name << " (seed " << r.seed << ", " << scenario.lighting_name
       << "): " << r.outcome;
   if (!r.collision_body.empty()) out << " with " << r.collision_body;
-  out << " at " << r.time_s << " s\n";
+  out << " at " << r.time_s << " s";
+  if (r.cause != sim::experiment::FailureCause::kNone) out << ", cause " << name(r.cause);
+  out << '\n';
   out << "path " << r.path_length_m << " m, minimum clearance " << r.min_clearance_m
       << " m, RMS from the reference line " << r.rms_reference_error_m << " m\n";
   out << r.frames << " frames: " << r.frames_no_floor << " without floor, " << r.frames_one_wall

@@ -3,6 +3,8 @@
 add_library(corridor_experiment
   build_identity.cpp
   build_identity_json.cpp
+  failure_cause.cpp
+  frame_evidence.cpp
   proportion_statistics.cpp
   study.cpp
   study_merge.cpp

@@ -50,6 +50,36 @@ std::string markdownCell(const std::string& s) {
 
 double mean(double sum, int count) { return count > 0 ? sum / count : kNaN; }
 
+// The condition x cause table: the causes that occurred anywhere as columns, in precedence order.
+std::string causeTable(const std::vector<ConditionSummary>& summaries) {
+  FailureCauseCounts all;
+  for (const auto& s : summaries) {
+    for (const auto& [cause, count] : s.causes) all[cause] += count;
+  }
+  if (all.empty()) return "No failures.\n";
+  // Columns: every cause that occurred; a condition without one of them counts 0 there.
+  std::string md = "| condition |";
+  std::string rule = "|---|";
+  for (const auto& column : all) {
+    const FailureCause cause = column.first;
+    // A failure recorded without a cause (none of this simulator's) still gets its column.
+    const std::string_view text = name(cause);
+    md += " " + (text.empty() ? std::string(kNone) : markdownCell(std::string(text))) + " |";
+    rule += "---|";
+  }
+  md += "\n" + rule + "\n";
+  for (const auto& s : summaries) {
+    if (s.causes.empty()) continue;
+    md += "| " + markdownCell(s.name) + " |";
+    for (const auto& column : all) {
+      const auto it = s.causes.find(column.first);
+      md += " " + std::to_string(it == s.causes.end() ? 0 : it->second) + " |";
+    }
+    md += '\n';
+  }
+  return md;
+}
+
 }  // namespace
 
 std::vector<ConditionSummary> summarise(const std::vector<TrialRecord>& records,
@@ -96,6 +126,7 @@ std::vector<ConditionSummary> summarise(const std::vector<TrialRecord>& records,
       sum.time_success += r.time_s;
     } else {
       ++s.failures[r.outcome];
+      ++s.causes[r.cause];
     }
     sum.dropout += r.mean_dropout_fraction;
     sum.clearance += r.min_clearance_m;
@@ -189,6 +220,7 @@ std::string reportMarkdown(const std::string& study_name,
   } else {
     md += "No failures.\n";
   }
+  md += "\n## Failure causes\n\n" + causeTable(summaries);
 
   if (!extra_lines.empty()) {
     md += '\n';

@@ -21,7 +21,8 @@ struct ConditionSummary {
   spec::PaperCount paper;       ///< the paper's count, or none
   double fisher_p =
       0.0;  ///< two-sided Fisher exact p, simulated vs paper; NaN without a paper count
-  TrialOutcomeCounts failures;         ///< failure reason (TrialRecord::outcome) -> count, by name
+  TrialOutcomeCounts failures;  ///< failure reason (TrialRecord::outcome) -> count, by name
+  FailureCauseCounts causes;  ///< failure cause (TrialRecord::cause) -> count, in precedence order
   double mean_time_s_success = 0.0;    ///< mean end time of the successful trials; NaN if none
   double mean_dropout_fraction = 0.0;  ///< over all trials; NaN for no trials
   double mean_min_clearance_m = 0.0;   ///< over all trials; NaN for no trials
@@ -46,9 +47,11 @@ struct ConditionSummary {
 
 /// The study report in Markdown: a title, the results table beside the paper's (condition, the
 /// sweep value when any condition has one, successes/trials, rate, Wilson 95 %, paper, paper
-/// rate, Fisher p), the failure reasons, then `extra_lines` verbatim (e.g. image links). The
-/// sweep column is headed `sweep_axis` (or "sweep value" when that is empty). Holds nothing that
-/// varies between equal runs.
+/// rate, Fisher p), the failure reasons, the failure causes (a condition x cause table of
+/// counts: a row per condition with a failure, a column per cause that occurred, in precedence
+/// order), then `extra_lines` verbatim (e.g. image links). The sweep column is headed
+/// `sweep_axis` (or "sweep value" when that is empty). Holds nothing that varies between equal
+/// runs.
 [[nodiscard]] std::string reportMarkdown(const std::string& study_name,
                                          const std::vector<ConditionSummary>& summaries,
                                          const std::vector<std::string>& extra_lines,

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "sensors/kinect.h"
 #include "sim/casting/embree_ray_caster.h"
@@ -26,6 +27,8 @@ struct Trial::Sensing {
           const nav::CameraMount& mount, std::uint64_t seed, const sensors::Lighting& lighting)
       : caster(world), kinect(params, mount, seed) {
     kinect.setEnvironment(casting::makeKinectEnvironment(world, lighting));
+    // Which body each pixel saw: the failure cause asks whether the body hit was in view.
+    kinect.recordGroundTruth(true);
   }
   casting::EmbreeRayCaster caster;
   sensors::Kinect kinect;
@@ -59,6 +62,15 @@ Trial::Trial(const spec::ScenarioSpec& scenario, std::uint64_t trial_seed, std::
   const double offset = fw.target_distance_m + fw.robot_half_width_m;
   const double half_width = 0.5 * world_spec.corridor.width_m;
   reference_y_m_ = fw.side == nav::WallSide::kRight ? -half_width + offset : half_width - offset;
+  // The followed wall's skirting boards: the truth a detected line is judged against.
+  updateFootprints();
+  for (std::size_t id = 0; id < footprints_.size(); ++id) {
+    const bool right = footprints_[id].centre_m.y() < 0.0;
+    if (world_->solids()[id].kind == physics::SolidKind::kSkirting &&
+        right == (fw.side == nav::WallSide::kRight)) {
+      followed_skirting_.push_back(footprints_[id]);
+    }
+  }
 
   record_.condition = std::move(condition);
   record_.trial = index;
@@ -76,6 +88,25 @@ double Trial::time() const { return world_->time(); }
 
 const sensors::KinectFrameStats& Trial::lastKinectStats() const {
   return sensing_->kinect.lastStats();
+}
+
+void Trial::setFaults(TrialFaults faults) {
+  sensors::KinectEnvironment environment = casting::makeKinectEnvironment(*world_, lighting_);
+  for (const auto& [body, value] : faults.reflectance) {
+    const int id = world_->findBody(body);
+    if (id < 0 || static_cast<std::size_t>(id) >= environment.reflectance.size()) {
+      throw std::invalid_argument("TrialFaults.reflectance: the world has no solid named '" + body +
+                                  "'");
+    }
+    if (!(value >= 0.0f && value <= 1.0f)) {
+      throw std::invalid_argument("TrialFaults.reflectance: " + body + " must be in [0, 1], got " +
+                                  std::to_string(value));
+    }
+    environment.reflectance[static_cast<std::size_t>(id)] = value;
+  }
+  // Always set, so that faults without reflectances restore the materials'.
+  sensing_->kinect.setEnvironment(environment);
+  faults_ = std::move(faults);
 }
 
 void Trial::senseAndDecide() {
@@ -103,6 +134,51 @@ void Trial::senseAndDecide() {
       break;
   }
   record_.min_clearance_m = std::min(record_.min_clearance_m, clearance());
+  recordEvidence(out);
+}
+
+void Trial::recordEvidence(const nav::NavigatorOutput& out) {
+  const nav::Pose2 pose = robot_->groundTruthPose();
+  const nav::SkirtingLine& followed =
+      scenario_.navigation.follow_wall.side == nav::WallSide::kRight ? out.right : out.left;
+  const nav::OccupancyGrid& grid = navigator_->perception().result().obstacle_grid;
+  FrameEvidence e;
+  e.t_s = time();
+  e.perception = out.perception_status;
+  e.status = out.status;
+  e.followed_line_found = followed.found;
+  e.followed_line_error_m = skirtingLineError(followed, pose, followed_skirting_);
+  e.heading_rad = pose.yaw_rad;
+  updateFootprints();
+  // One cell of margin: a cell's centre lies up to half its diagonal from the point that marked
+  // it, and the Kinect's noise adds a centimetre or two.
+  e.bodies = bodyEvidence(sensing_->kinect.lastSurfaceIds(), grid, pose, footprints_,
+                          grid.params().cell_m);
+  evidence_.push_back(std::move(e));
+  // Keep only the frames the rules read.
+  const double keep_s = std::max(cause_rules_.window_s, cause_rules_.contact_window_s);
+  const auto first_kept = std::find_if(evidence_.begin(), evidence_.end(),
+                                       [&](const auto& f) { return f.t_s > time() - keep_s; });
+  evidence_.erase(evidence_.begin(), first_kept);
+}
+
+void Trial::updateFootprints() {
+  const auto& solids = world_->solids();
+  const bool first = footprints_.empty();
+  if (first) footprints_.resize(solids.size());
+  for (std::size_t id = 0; id < solids.size(); ++id) {
+    // Static solids stay where they were built; only boxes with a mass can be pushed.
+    if (!first && solids[id].mass_kg <= 0.0) continue;
+    const Eigen::Isometry3d pose = world_->bodyPose(static_cast<int>(id));
+    SolidFootprint& f = footprints_[id];
+    if (first) {
+      f.name = world_->bodyName(static_cast<int>(id));
+      f.half_m = solids[id].half_extents_m.head<2>();
+      f.floor = solids[id].kind == physics::SolidKind::kFloor;
+    }
+    f.centre_m = pose.translation().head<2>();
+    f.yaw_rad = std::atan2(pose.linear()(1, 0), pose.linear()(0, 0));
+  }
 }
 
 double Trial::clearance() const {
@@ -140,6 +216,8 @@ void Trial::finish(TrialOutcome outcome, const std::string& body) {
   if (record_.trajectory.empty() || record_.trajectory.back().t_s != time()) {
     record_.trajectory.push_back({time(), pose.x_m, pose.y_m, pose.yaw_rad});
   }
+  // Last: the rules read the end time and the whole trajectory.
+  record_.cause = failureCause(record_, evidence_, cause_rules_);
 }
 
 void Trial::judge() {

@@ -2,12 +2,16 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "nav/depth_frame.h"
 #include "nav/navigator.h"
 #include "sensors/kinect_frame_stats.h"
+#include "sim/experiment/failure_cause.h"
+#include "sim/experiment/frame_evidence.h"
 #include "sim/experiment/trial_record.h"
 #include "sim/physics/pioneer.h"
 #include "sim/physics/world.h"
@@ -21,6 +25,9 @@ struct TrialFaults {
   std::function<void(nav::DepthFrame&, std::uint64_t)> frame;
   /// Edits the odometry pose the navigator receives at simulated time t.
   std::function<void(nav::Pose2&, double)> odometry;
+  /// In-band reflectance by body name, in [0, 1], replacing its material's: 0 makes an
+  /// infrared-black body that the Kinect gives no depth for (with its light fault on).
+  std::map<std::string, float> reflectance = {};
 };
 
 /// One closed-loop traversal: the Bullet world, the Pioneer, the simulated Kinect and the
@@ -37,8 +44,9 @@ class Trial {
   Trial(const Trial&) = delete;
   Trial& operator=(const Trial&) = delete;
 
-  /// Injects faults from the next frame on (replacing any given before).
-  void setFaults(TrialFaults faults) { faults_ = std::move(faults); }
+  /// Injects faults from the next frame on (replacing any given before). Throws
+  /// std::invalid_argument for a reflectance of a body the world does not have, or outside [0, 1].
+  void setFaults(TrialFaults faults);
   /// Pushes the robot (see Pioneer::applyImpulse) before the next physics step.
   void pushRobot(const Eigen::Vector3d& linear_ns, const Eigen::Vector3d& angular_nms) {
     robot_->applyImpulse(linear_ns, angular_nms);
@@ -74,9 +82,14 @@ class Trial {
   [[nodiscard]] const sensors::Lighting& lighting() const { return lighting_; }
   /// The y of the reference line the robot should track (world frame).
   [[nodiscard]] double referenceLineY() const { return reference_y_m_; }
+  /// The evidence of the frames of the last FailureCauseRules::window_s, oldest first: what the
+  /// record's cause was (or will be) derived from.
+  [[nodiscard]] const std::vector<FrameEvidence>& recentFrames() const { return evidence_; }
 
  private:
   void senseAndDecide();
+  void recordEvidence(const nav::NavigatorOutput& out);
+  void updateFootprints();
   void judge();
   void finish(TrialOutcome outcome, const std::string& body = "");
   [[nodiscard]] double clearance() const;
@@ -103,6 +116,13 @@ class Trial {
   int reference_samples_ = 0;
   nav::Pose2 last_pose_;
   TrialFaults faults_;
+  // The last frames' evidence and the rules that turn it into the cause at the end.
+  FailureCauseRules cause_rules_;
+  std::vector<FrameEvidence> evidence_;
+  // Every solid's footprint by body id (boxes with a mass moved to where they are now), and the
+  // skirting boards along the followed wall (static: they never move).
+  std::vector<SolidFootprint> footprints_;
+  std::vector<SolidFootprint> followed_skirting_;
 };
 
 }  // namespace corridor::sim::experiment

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/experiment/failure_cause_name.h"
 #include "sim/experiment/trial_outcome.h"
 
 namespace corridor::sim::experiment {
@@ -26,7 +27,9 @@ struct TrialRecord {
   /// How the trial ended (kRunning until it has).
   TrialOutcome outcome = TrialOutcome::kRunning;
   std::string collision_body;  ///< for a collision: the body touched
-  double time_s = 0.0;         ///< when the trial ended
+  /// Why it failed (failureCause, from the trial's last frames); kNone for a success.
+  FailureCause cause = FailureCause::kNone;
+  double time_s = 0.0;  ///< when the trial ended
   double path_length_m = 0.0;
   double min_clearance_m =
       0.0;  ///< smallest distance from the footprint to any wall, skirting or box

@@ -21,6 +21,7 @@ constexpr const char* kKeys[] = {"condition",
                                  "world",
                                  "outcome",
                                  "collision_body",
+                                 "cause",
                                  "time_s",
                                  "path_length_m",
                                  "min_clearance_m",
@@ -82,6 +83,16 @@ TrialOutcome toOutcome(const Json& j) {
                            ")");
 }
 
+FailureCause toCause(const Json& j) {
+  const std::string text = toString(j, "cause");
+  if (const auto cause = parseFailureCause(text)) return *cause;
+  std::string known;
+  for (const FailureCause c : kFailureCauses)
+    known += (known.empty() ? "" : ", ") + std::string(name(c));
+  throw std::runtime_error("cause: unknown cause " + Json(text).dump() + " (known: \"\", " + known +
+                           ")");
+}
+
 }  // namespace
 
 std::string toJsonLine(const TrialRecord& r) {
@@ -92,6 +103,7 @@ std::string toJsonLine(const TrialRecord& r) {
   j["world"] = r.world;
   j["outcome"] = name(r.outcome);
   j["collision_body"] = r.collision_body;
+  j["cause"] = name(r.cause);
   j["time_s"] = number(r.time_s);
   j["path_length_m"] = number(r.path_length_m);
   j["min_clearance_m"] = number(r.min_clearance_m);
@@ -144,6 +156,7 @@ TrialRecord trialRecordFromJson(const std::string& line) {
   r.world = toString(j.at("world"), "world");
   r.outcome = toOutcome(j.at("outcome"));
   r.collision_body = toString(j.at("collision_body"), "collision_body");
+  r.cause = toCause(j.at("cause"));
   r.time_s = toDouble(j.at("time_s"), "time_s");
   r.path_length_m = toDouble(j.at("path_length_m"), "path_length_m");
   r.min_clearance_m = toDouble(j.at("min_clearance_m"), "min_clearance_m");

@@ -9,16 +9,18 @@
 namespace corridor::sim::experiment {
 
 /// One trial as one line of JSON (no trailing newline), keys in a fixed order: condition, trial,
-/// seed, world, outcome, collision_body, time_s, path_length_m, min_clearance_m,
-/// rms_reference_error_m, frames, frames_no_floor, frames_one_wall, frames_no_walls,
-/// mean_dropout_fraction, trajectory (as [[t_s, x_m, y_m, yaw_rad], ...]). Doubles are written so
-/// they read back bit for bit; the ones JSON cannot hold are the strings "nan", "inf", "-inf" (a
-/// NaN's payload is not kept). Equal records give equal bytes, so two runs' results can be compared
-/// with cmp. Throws std::runtime_error if a string field is not valid UTF-8.
+/// seed, world, outcome, collision_body, cause ("" for a success), time_s, path_length_m,
+/// min_clearance_m, rms_reference_error_m, frames, frames_no_floor, frames_one_wall,
+/// frames_no_walls, mean_dropout_fraction, trajectory (as [[t_s, x_m, y_m, yaw_rad], ...]). Doubles
+/// are written so they read back bit for bit; the ones JSON cannot hold are the strings "nan",
+/// "inf", "-inf" (a NaN's payload is not kept). Equal records give equal bytes, so two runs'
+/// results can be compared with cmp. Throws std::runtime_error if a string field is not valid
+/// UTF-8.
 [[nodiscard]] std::string toJsonLine(const TrialRecord& record);
 
 /// Reads what toJsonLine wrote. Every key must be present, none unknown, each of its type (ints
-/// in range, the seed a non-negative integer, the outcome one of the names of TrialOutcome).
+/// in range, the seed a non-negative integer, the outcome one of the names of TrialOutcome, the
+/// cause "" or one of the names of FailureCause).
 /// Throws std::runtime_error saying what is wrong.
 [[nodiscard]] TrialRecord trialRecordFromJson(const std::string& line);
 

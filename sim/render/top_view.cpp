@@ -44,6 +44,30 @@ void drawCross(GlCanvas& canvas, double x, double y, double half_m, double px_pe
   canvas.drawSegments(ends, palette::kFailureMark, width, true);
 }
 
+bool finiteSample(const experiment::TrajectorySample& p) {
+  return std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.yaw_rad);
+}
+
+// Each failure's caption above and right of its cross, kept inside the picture: drawn after the
+// read-back, as the bitmap font draws straight into the image.
+void drawCaptions(RgbImage& image, const TopViewFraming& framing,
+                  const std::vector<TrajectoryOverlay>& trajectories, int text_scale) {
+  for (const auto& t : trajectories) {
+    if (!t.mark_end || t.caption.empty()) continue;
+    const auto last = std::find_if(t.samples.rbegin(), t.samples.rend(), finiteSample);
+    if (last == t.samples.rend()) continue;
+    const Eigen::Vector2d at = framing.toPixel(last->x_m, last->y_m);
+    const int offset = static_cast<int>(std::lround(0.15 * framing.px_per_m)) + 2;
+    const int w = textWidth(t.caption, text_scale);
+    const int h = textHeight(t.caption, text_scale);
+    const int x = std::clamp(static_cast<int>(std::lround(at.x())) + offset, 2,
+                             std::max(2, image.width() - w - 2));
+    const int y = std::clamp(static_cast<int>(std::lround(at.y())) - offset - h, 2,
+                             std::max(2, image.height() - h - 2));
+    drawLabel(image, x, y, t.caption, palette::kText, palette::kTextBackground, text_scale);
+  }
+}
+
 double recessDepth(const spec::WorldSpec& world) {
   double depth = 0.0;
   for (const auto& d : world.door_recesses) depth = std::max(depth, d.depth_m);
@@ -53,8 +77,9 @@ double recessDepth(const spec::WorldSpec& world) {
 }  // namespace
 
 TrajectoryOverlay overlayOf(const experiment::TrialRecord& record) {
-  return {record.trajectory, outcomeColour(record.outcome),
-          record.outcome != experiment::TrialOutcome::kSuccess};
+  const bool failed = record.outcome != experiment::TrialOutcome::kSuccess;
+  return {record.trajectory, outcomeColour(record.outcome), failed,
+          failed ? std::string(experiment::name(record.cause)) : std::string()};
 }
 
 void TopViewOptions::validate() const {
@@ -161,9 +186,7 @@ RgbImage renderTopView(GlCanvas& canvas, const Scene& scene,
   if (!footprint && scene.robot) footprint = scene.robot->spec.footprint;
   const double trajectory_px = std::max(2.0, 0.03 * s);
   // A trial ended by a numerical error may have recorded a non-finite pose: draw the rest.
-  const auto finite = [](const experiment::TrajectorySample& p) {
-    return std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.yaw_rad);
-  };
+  const auto finite = finiteSample;
   for (const auto& t : trajectories) {
     std::vector<Eigen::Vector3d> path;
     path.reserve(t.samples.size());
@@ -200,6 +223,7 @@ RgbImage renderTopView(GlCanvas& canvas, const Scene& scene,
   // the legend share the top row (the margin above the corridor), wrapping when it is full.
   const int text_scale = options.width_px >= 900 ? 2 : 1;
   const int pad = 6 * text_scale;
+  drawCaptions(image, framing, trajectories, text_scale);
   int x = pad;
   int y = pad;
   if (!options.title.empty()) {

@@ -17,10 +17,12 @@ namespace corridor::sim::render {
 struct TrajectoryOverlay {
   std::vector<experiment::TrajectorySample> samples;  ///< world frame, in time order
   Rgb colour;
-  bool mark_end = false;  ///< put a cross at the last sample (where a failed trial ended)
+  bool mark_end = false;     ///< put a cross at the last sample (where a failed trial ended)
+  std::string caption = {};  ///< with mark_end: written beside the cross (the failure's cause)
 };
 
-/// The trajectory of a trial record, coloured by its outcome, its end marked when it failed.
+/// The trajectory of a trial record, coloured by its outcome, its end marked when it failed and
+/// captioned with the failure's cause.
 [[nodiscard]] TrajectoryOverlay overlayOf(const experiment::TrialRecord& record);
 
 /// What a top view shows besides the world.
@@ -61,8 +63,8 @@ struct TopViewFraming {
 /// Draws the top view: floor, sunlit patches, walls, skirting (at least 2 px wide so that it
 /// shows at any scale), boxes, pillars, doors, windows, the entrance (green) and exit (red) lines,
 /// the reference line (dashed blue), then the trajectories with footprints and failure crosses
-/// (non-finite samples skipped), the robot, and the title, legend and a 1 m scale bar. Throws
-/// std::invalid_argument for bad options.
+/// (non-finite samples skipped) with their captions, the robot, and the title, legend and a 1 m
+/// scale bar. Throws std::invalid_argument for bad options.
 [[nodiscard]] RgbImage renderTopView(GlCanvas& canvas, const Scene& scene,
                                      const std::vector<TrajectoryOverlay>& trajectories,
                                      const TopViewOptions& options);

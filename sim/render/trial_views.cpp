@@ -22,8 +22,10 @@ std::string fixed(double value, int decimals) {
 std::string outcomeSoFar(const experiment::Trial& trial) {
   const experiment::TrialRecord& r = trial.record();
   if (!trial.finished()) return "running";
+  const std::string cause(experiment::name(r.cause));
   return std::string(experiment::name(r.outcome)) +
-         (r.collision_body.empty() ? "" : " with " + r.collision_body);
+         (r.collision_body.empty() ? "" : " with " + r.collision_body) +
+         (cause.empty() ? "" : " (" + cause + ")");
 }
 
 std::string trialLabel(const experiment::Trial& trial) {

@@ -160,6 +160,15 @@ TEST(StudyReport, MarkdownReportSetsTheResultsBesideThePaper) {
   for (auto& r : records) {
     if (r.condition == "direct_sunlight") r.outcome = TrialOutcome::kSuccess;
   }
+  // Causes as the rules would give them: two collisions told apart, the rest stalled.
+  for (auto& r : records) {
+    if (r.outcome == TrialOutcome::kCollision) {
+      r.cause = r.trial == 27 ? experiment::FailureCause::kObstacleUnseen
+                              : experiment::FailureCause::kCollisionSeen;
+    } else if (r.outcome != TrialOutcome::kSuccess) {
+      r.cause = experiment::FailureCause::kProgressStalled;
+    }
+  }
   const auto s = experiment::summarise(records, kOrder,
                                        {{"daylight", {27, 30}}, {"direct_sunlight", {3, 30}}});
   const std::string md = experiment::reportMarkdown("Table 1", s, {"![daylight](daylight.png)"});
@@ -180,6 +189,13 @@ TEST(StudyReport, MarkdownReportSetsTheResultsBesideThePaper) {
       "| daylight | collision | 2 |\n"
       "| daylight | timeout | 1 |\n"
       "| night | stuck | 2 |\n"
+      "\n"
+      "## Failure causes\n"
+      "\n"
+      "| condition | obstacle_unseen | collision_seen | progress_stalled |\n"
+      "|---|---|---|---|\n"
+      "| daylight | 1 | 1 | 1 |\n"
+      "| night | 0 | 0 | 2 |\n"
       "\n"
       "![daylight](daylight.png)\n");
 }
@@ -222,6 +238,7 @@ TEST(StudyReport, MarkdownWithoutFailuresSaysSo) {
   const auto s = experiment::summarise({trial("a", 0, TrialOutcome::kSuccess)}, {"a"}, {});
   const std::string md = experiment::reportMarkdown("ok", s, {});
   EXPECT_NE(md.find("## Failure reasons\n\nNo failures.\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("## Failure causes\n\nNo failures.\n"), std::string::npos) << md;
   EXPECT_EQ(md.back(), '\n');
 }
 

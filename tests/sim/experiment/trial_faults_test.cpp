@@ -37,6 +37,7 @@ TEST(TrialFaults, FramesWithNoDepthStopTheRobotAndTheTrialEndsStuck) {
   const experiment::TrialRecord& r = trial.run();
   EXPECT_EQ(r.outcome, TrialOutcome::kStuck);
   EXPECT_EQ(r.frames_no_floor, r.frames);
+  EXPECT_EQ(r.cause, experiment::FailureCause::kFloorLost) << experiment::name(r.cause);
   EXPECT_LT(r.time_s, 20.0);
   EXPECT_LT(r.path_length_m, 1.0) << "a blind robot stops";
 }

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace corridor::sim {
 namespace {
@@ -28,6 +29,7 @@ experiment::TrialRecord sampleRecord() {
   r.world = "paper_corridor";
   r.outcome = experiment::TrialOutcome::kCollision;
   r.collision_body = "box_1";
+  r.cause = experiment::FailureCause::kObstacleUnseen;
   r.time_s = 12.3;
   r.path_length_m = 0.1 + 0.2;  // not the double nearest 0.3: needs 17 digits
   r.min_clearance_m = 1.0 / 3.0;
@@ -50,6 +52,7 @@ void expectSame(const experiment::TrialRecord& a, const experiment::TrialRecord&
   EXPECT_EQ(a.world, b.world);
   EXPECT_EQ(a.outcome, b.outcome);
   EXPECT_EQ(a.collision_body, b.collision_body);
+  EXPECT_EQ(a.cause, b.cause);
   EXPECT_TRUE(sameBits(a.time_s, b.time_s));
   EXPECT_TRUE(sameBits(a.path_length_m, b.path_length_m));
   EXPECT_TRUE(sameBits(a.min_clearance_m, b.min_clearance_m));
@@ -121,12 +124,13 @@ TEST(TrialRecordJson, LineHasTheKeysInTheFixedOrderOnOneLine) {
   r.outcome = experiment::TrialOutcome::kSuccess;
   r.time_s = 1.5;
   r.trajectory = {{0.0, 1.0, 2.0, 0.25}};
-  EXPECT_EQ(experiment::toJsonLine(r),
-            "{\"condition\":\"night\",\"trial\":2,\"seed\":7,\"world\":\"w\",\"outcome\":"
-            "\"success\",\"collision_body\":\"\",\"time_s\":1.5,\"path_length_m\":0.0,"
-            "\"min_clearance_m\":0.0,\"rms_reference_error_m\":0.0,\"frames\":0,"
-            "\"frames_no_floor\":0,\"frames_one_wall\":0,\"frames_no_walls\":0,"
-            "\"mean_dropout_fraction\":0.0,\"trajectory\":[[0.0,1.0,2.0,0.25]]}");
+  EXPECT_EQ(
+      experiment::toJsonLine(r),
+      "{\"condition\":\"night\",\"trial\":2,\"seed\":7,\"world\":\"w\",\"outcome\":"
+      "\"success\",\"collision_body\":\"\",\"cause\":\"\",\"time_s\":1.5,\"path_length_m\":0.0,"
+      "\"min_clearance_m\":0.0,\"rms_reference_error_m\":0.0,\"frames\":0,"
+      "\"frames_no_floor\":0,\"frames_one_wall\":0,\"frames_no_walls\":0,"
+      "\"mean_dropout_fraction\":0.0,\"trajectory\":[[0.0,1.0,2.0,0.25]]}");
 }
 
 TEST(TrialRecordJson, RoundTripsEveryFieldBitForBit) {
@@ -245,6 +249,39 @@ TEST(TrialRecordJson, AnUnknownOutcomeIsRefusedNamingTheKnownOnes) {
               std::string::npos)
         << error;
   }
+}
+
+TEST(TrialRecordJson, EveryCauseRoundTripsAsItsNameAndNoneAsEmpty) {
+  std::vector<experiment::FailureCause> causes(experiment::kFailureCauses.begin(),
+                                               experiment::kFailureCauses.end());
+  causes.push_back(experiment::FailureCause::kNone);
+  for (const experiment::FailureCause cause : causes) {
+    experiment::TrialRecord r = sampleRecord();
+    r.cause = cause;
+    const std::string line = experiment::toJsonLine(r);
+    EXPECT_NE(line.find("\"collision_body\":\"box_1\",\"cause\":\"" +
+                        std::string(experiment::name(cause)) + "\","),
+              std::string::npos)
+        << line;
+    EXPECT_EQ(experiment::trialRecordFromJson(line).cause, cause);
+  }
+}
+
+TEST(TrialRecordJson, AnUnknownOrMissingCauseIsRefused) {
+  const std::string good = experiment::toJsonLine(sampleRecord());
+  const std::string unknown = errorOf([&] {
+    (void)experiment::trialRecordFromJson(
+        replaced(good, "\"cause\":\"obstacle_unseen\"", "\"cause\":\"gremlins\""));
+  });
+  EXPECT_NE(unknown.find("cause: unknown cause \"gremlins\" (known: \"\", obstacle_unseen, "
+                         "floor_lost,"),
+            std::string::npos)
+      << unknown;
+  // A record written before causes existed lacks the key: refused like any missing key.
+  const std::string missing = errorOf([&] {
+    (void)experiment::trialRecordFromJson(replaced(good, ",\"cause\":\"obstacle_unseen\"", ""));
+  });
+  EXPECT_NE(missing.find("missing key \"cause\""), std::string::npos) << missing;
 }
 
 TEST(TrialRecordJson, EveryOutcomeRoundTripsAsItsName) {

@@ -102,6 +102,40 @@ TEST_F(TopViewTest, FailedTrialEndsInACross) {
   EXPECT_EQ(at(image, 2.5, 0.0), palette::kFailureMark);
 }
 
+TEST_F(TopViewTest, AFailuresCaptionIsWrittenBesideItsCross) {
+  TrajectoryOverlay path;
+  path.colour = palette::kCollision;
+  path.mark_end = true;
+  path.samples = {{0.0, 1.0, 0.0, 0.0}, {1.0, 2.5, 0.0, 0.0}};
+  TopViewOptions options = plain();
+  options.footprint_period_s = 0.0;
+  const RgbImage bare = renderTopView(canvas_, sceneOfWorld(world_, {}), {path}, options);
+  path.caption = "obstacle_unseen";
+  const RgbImage captioned = renderTopView(canvas_, sceneOfWorld(world_, {}), {path}, options);
+  // Text pixels up and to the right of the cross, in a label box; none elsewhere changed.
+  const TopViewFraming f = TopViewFraming::fit(world_, kWidth, kHeight);
+  const Eigen::Vector2d cross = f.toPixel(2.5, 0.0);
+  int text = 0;
+  int elsewhere = 0;
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) {
+      if (captioned.pixel(x, y) == bare.pixel(x, y)) continue;
+      if (x <= cross.x() || y >= cross.y()) ++elsewhere;
+      if (captioned.pixel(x, y) == palette::kText) ++text;
+    }
+  }
+  EXPECT_GT(text, 20);
+  EXPECT_EQ(elsewhere, 0);
+  // overlayOf captions a failed record with its cause, a success with nothing.
+  experiment::TrialRecord r;
+  r.outcome = experiment::TrialOutcome::kCollision;
+  r.cause = experiment::FailureCause::kObstacleUnseen;
+  EXPECT_EQ(overlayOf(r).caption, "obstacle_unseen");
+  r.outcome = experiment::TrialOutcome::kSuccess;
+  r.cause = experiment::FailureCause::kNone;
+  EXPECT_EQ(overlayOf(r).caption, "");
+}
+
 TEST_F(TopViewTest, SunlitPatchLiesWhereTheRaysThroughTheWindowMeetTheFloor) {
   sensors::Lighting sun;
   sun.sun = true;
