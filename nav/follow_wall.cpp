@@ -90,9 +90,10 @@ void FollowWall::holdGoal(const Pose2& pose_odom_base, double stamp_s) {
   result_.goal_base = {goal.x_m, goal.y_m};
   result_.which = FollowWallCase::kHeld;
   result_.seconds_without_walls = stamp_s - last_seen_s_;
-  result_.status = result_.seconds_without_walls > params_.lost_walls_timeout_s
-                       ? FollowWallStatus::kLostWalls
-                       : FollowWallStatus::kNoWallsHolding;
+  // Without the hold, a frame with no line gives no goal: the walls are lost at once.
+  const bool lost = !params_.hold_goal_without_walls ||
+                    result_.seconds_without_walls > params_.lost_walls_timeout_s;
+  result_.status = lost ? FollowWallStatus::kLostWalls : FollowWallStatus::kNoWallsHolding;
 }
 
 const FollowWallResult& FollowWall::update(const SkirtingLine& left, const SkirtingLine& right,
@@ -158,7 +159,8 @@ const FollowWallResult& FollowWall::update(const SkirtingLine& left, const Skirt
   // followed wall on its other side and the corridor continuing behind it. Eqs. 4-8 assume a
   // robot heading down the corridor; taken literally they would lead it back the way it came.
   // So the other side is followed and the goal put look-ahead behind, down the corridor.
-  if (std::abs(wrapAngle(corridor_yaw_odom_ - pose_odom_base.yaw_rad)) > std::numbers::pi / 2) {
+  if (params_.turn_back &&
+      std::abs(wrapAngle(corridor_yaw_odom_ - pose_odom_base.yaw_rad)) > std::numbers::pi / 2) {
     follow_right = !follow_right;
     y_ref = -y_ref;
   }

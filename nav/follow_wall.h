@@ -35,6 +35,9 @@ struct FollowWallParams {
   double perpendicular_angle_rad = 1.3089969389957472;  // 75 deg
   /// With no wall seen, the last goal (moved by odometry) is kept this long, then lost_walls.
   double lost_walls_timeout_s = 2.0;
+  /// NavigationAdditions' switches of the same names (set by the Navigator).
+  bool hold_goal_without_walls = true;
+  bool turn_back = true;  ///< (see hold_goal_without_walls)
 
   /// Throws std::invalid_argument naming the field, its rule and the bad value.
   void validate() const;
@@ -53,6 +56,8 @@ struct FollowWallParams {
     v.number("perpendicular_angle_deg", self.perpendicular_angle_rad, Unit::kRadians,
              Bounds::openClosed(std::numbers::pi / 4, std::numbers::pi / 2));
     v.number("lost_walls_timeout_s", self.lost_walls_timeout_s, Unit::kSeconds, Bounds::above(0.0));
+    v.flag("hold_goal_without_walls", self.hold_goal_without_walls, Access::kCodeOnly);
+    v.flag("turn_back", self.turn_back, Access::kCodeOnly);
     v.check("target_distance_m", self.target_distance_m,
             self.target_distance_m + self.robot_half_width_m < self.corridor_width_m,
             "plus the robot's half width must be < corridor_width_m");

@@ -8,6 +8,13 @@ namespace {
 NavigatorParams normalised(NavigatorParams params) {
   params.validate();
   params.velocity.security_distance_m = params.nd.security_distance_m;
+  // Each component holds its own copy of the switches it obeys.
+  const NavigationAdditions on = params.effectiveAdditions();
+  params.perception.nominal_mount_without_floor = on.nominal_mount_without_floor;
+  params.follow_wall.hold_goal_without_walls = on.hold_goal_without_walls;
+  params.follow_wall.turn_back = on.turn_back;
+  params.nd.goal_side_clearance = on.goal_side_clearance;
+  params.velocity.symmetric_velocity = on.symmetric_velocity;
   return params;
 }
 
@@ -27,6 +34,8 @@ std::string_view name(NavStatus status) {
       return "blind";
     case NavStatus::kBadOdometry:
       return "bad_odometry";
+    case NavStatus::kNoFloor:
+      return "no_floor";
   }
   return "unknown";
 }
@@ -74,6 +83,10 @@ const NavigatorOutput& Navigator::step(const DepthFrame& frame, const CameraMoun
   // known ahead, and the Kinect is blind below 0.5 m: driving on would be driving blind.
   if (seen.status == PerceptionStatus::kEmptyFrame && output_.status != NavStatus::kLostWalls) {
     output_.status = NavStatus::kBlind;
+    output_.command = {0.0, 0.0};
+  } else if (seen.status == PerceptionStatus::kNoFloor &&
+             !params_.perception.nominal_mount_without_floor) {
+    output_.status = NavStatus::kNoFloor;
     output_.command = {0.0, 0.0};
   }
   return output_;

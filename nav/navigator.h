@@ -5,6 +5,7 @@
 #include "nav/camera_mount.h"
 #include "nav/depth_frame.h"
 #include "nav/follow_wall.h"
+#include "nav/navigation_additions.h"
 #include "nav/nearness_diagram.h"
 #include "nav/occupancy_grid.h"
 #include "nav/param_fields.h"
@@ -29,6 +30,16 @@ struct NavigatorParams {
   bool stop_when_lost = true;
   /// With no navigable region, turn in place towards the goal at this fraction of w_max.
   double no_valley_turn_fraction = 0.5;
+  /// Our additions to the paper's method, each a switch.
+  NavigationAdditions additions;
+  /// The paper's method as published: every addition off, whatever `additions` holds (a file
+  /// that sets an addition true beside it is refused by the scenario loader).
+  bool paper_strict = false;
+
+  /// The additions in force: none when paper_strict, else `additions`.
+  [[nodiscard]] NavigationAdditions effectiveAdditions() const {
+    return paper_strict ? NavigationAdditions::none() : additions;
+  }
 
   /// Throws std::invalid_argument naming the field, its rule and the bad value (of any part).
   void validate() const;
@@ -43,6 +54,8 @@ struct NavigatorParams {
     v.flag("stop_when_lost", self.stop_when_lost);
     v.number("no_valley_turn_fraction", self.no_valley_turn_fraction, Unit::kNone,
              Bounds::closed(0.0, 1.0));
+    v.group("additions", self.additions);
+    v.flag("paper_strict", self.paper_strict);
   }
 };
 
@@ -57,9 +70,12 @@ enum class NavStatus {
   /// the odometry pose was not finite: stopped, and the maps and held goal forgotten (they were
   /// built in an odometry frame that can no longer be trusted)
   kBadOdometry,
+  /// no floor found and the nominal-mount addition off: stopped, as the paper's method has no
+  /// ground transform without the floor
+  kNoFloor,
 };
 
-/// "driving", "no_valley", "lost_walls", "blind", "bad_odometry".
+/// "driving", "no_valley", "lost_walls", "blind", "bad_odometry", "no_floor".
 [[nodiscard]] std::string_view name(NavStatus status);
 
 /// One control cycle's command and its debug record (every intermediate result).

@@ -257,7 +257,7 @@ void NearnessDiagram::chooseTarget(double goal_range) {
   r.target = NdTarget::kNone;
   const double d_goal_sector = r.distance_m[static_cast<std::size_t>(r.goal_sector)];
   const bool goal_in_view = d_goal_sector < 0.0 || goal_range <= d_goal_sector;
-  if (goal_in_view && reachable(r.goal_angle_rad, goal_range, /*clear_path=*/true)) {
+  if (goal_in_view && reachable(r.goal_angle_rad, goal_range, params_.goal_side_clearance)) {
     for (std::size_t i = 0; i < r.regions.size(); ++i) {
       if (r.regions[i].contains_goal) r.chosen_region = static_cast<int>(i);
     }

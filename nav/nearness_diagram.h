@@ -47,6 +47,8 @@ struct NdParams {
   /// the robot width.
   double discontinuity_m = 0.0;
   RobotFootprint footprint;
+  /// NavigationAdditions' goal_side_clearance (set by the Navigator).
+  bool goal_side_clearance = true;
 
   /// Throws std::invalid_argument naming the field, its rule and the bad value.
   void validate() const;
@@ -61,6 +63,7 @@ struct NdParams {
              Bounds::open(0.0, 1.0));
     v.number("discontinuity_m", self.discontinuity_m, Unit::kMetres, Bounds::atLeast(0.0));
     v.group("footprint", self.footprint, Access::kCodeOnly);  // the robot's
+    v.flag("goal_side_clearance", self.goal_side_clearance, Access::kCodeOnly);
     // An even count, so that the heading splits the sectors into equal left and right halves.
     v.check("sectors", self.sectors, self.sectors % 2 == 0, "must be even");
     v.check("security_distance_m", self.security_distance_m,

@@ -245,10 +245,13 @@ void Perception::Impl::classify() {
 
 void Perception::Impl::updateMaps() {
   // Without a floor the heights are only nominal: keep obstacle evidence (safer to see a wall
-  // than not), but mark no free space and no skirting.
+  // than not), but mark no free space and no skirting. The paper's method, which takes Eq. 2's
+  // T and theta from the floor, maps nothing then.
   const bool floor_found = result.floor.found;
-  for (const Eigen::Vector3f& p : result.obstacle_points_base) {
-    result.obstacle_grid.addObstacle(p.head<2>().cast<double>());
+  if (floor_found || params.nominal_mount_without_floor) {
+    for (const Eigen::Vector3f& p : result.obstacle_points_base) {
+      result.obstacle_grid.addObstacle(p.head<2>().cast<double>());
+    }
   }
   if (floor_found) {
     for (const Eigen::Vector2f& p : floor_points_base) {

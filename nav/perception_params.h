@@ -46,6 +46,9 @@ struct PerceptionParams {
   // Step 5: local maps.
   double obstacle_max_height_m = 0.5;  ///< robot height: non-floor points up to it are obstacles
   OccupancyGridParams grid;
+  /// Without a floor, map the obstacles placed by the nominal mount (NavigationAdditions'
+  /// nominal_mount_without_floor, set by the Navigator).
+  bool nominal_mount_without_floor = true;
 
   /// Throws std::invalid_argument naming the field, its rule and the bad value (of any part).
   void validate() const;
@@ -74,6 +77,7 @@ struct PerceptionParams {
     v.number("obstacle_max_height_m", self.obstacle_max_height_m, Unit::kMetres,
              Bounds::above(0.0));
     v.group("grid", self.grid);
+    v.flag("nominal_mount_without_floor", self.nominal_mount_without_floor, Access::kCodeOnly);
     v.check("max_depth_m", self.max_depth_m, self.max_depth_m > self.min_depth_m,
             "must be > min_depth_m");
     // Obstacles are the points above the floor band, up to the robot's height.

@@ -13,10 +13,13 @@ VelocityCommand velocityLaw(const VelocityParams& params, double theta_v_rad, bo
   constexpr double kHalfPi = std::numbers::pi / 2;
   const double theta =
       std::isfinite(theta_v_rad) ? std::clamp(theta_v_rad, -kHalfPi, kHalfPi) : 0.0;
-  // The paper prints Abs(1 - 2 theta/pi), which would drive faster when turning right than left
-  // and reach 2 v_max at theta = -pi/2; the symmetric 1 - 2|theta|/pi is what ND implementations
-  // use and what the paper's decision tree implies.
-  const double heading_factor = 1.0 - std::abs(theta) / kHalfPi;
+  // The paper prints Abs(1 - 2 theta/pi), which drives faster when turning right than left and
+  // reaches 2 v_max at theta = -pi/2; the symmetric 1 - 2|theta|/pi is what ND implementations
+  // use and what the paper's decision tree implies. Printed, it is capped at the v_max the paper
+  // calls the maximum.
+  const double heading_factor = params.symmetric_velocity
+                                    ? 1.0 - std::abs(theta) / kHalfPi
+                                    : std::min(1.0, std::abs(1.0 - theta / kHalfPi));
   double v = params.max_linear_mps * heading_factor;
   if (low_safety) {
     // Eq. 9's d_b/d_s, capped at 1 so that low safety never drives faster than high safety.

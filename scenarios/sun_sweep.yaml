@@ -17,40 +17,40 @@ conditions:
   - name: glass_0
     lighting: lighting/direct_sunlight.yaml
     lighting_overrides: {window_transmission: 0}
-    sun_range: {azimuth_deg: [95, 125], elevation_deg: [35, 55]}
+    sun_range: {compass_azimuth_deg: [165, 195], elevation_deg: [35, 55]}
     sweep_value: 0
   - name: glass_0.001
     lighting: lighting/direct_sunlight.yaml
     lighting_overrides: {window_transmission: 0.001}
-    sun_range: {azimuth_deg: [95, 125], elevation_deg: [35, 55]}
+    sun_range: {compass_azimuth_deg: [165, 195], elevation_deg: [35, 55]}
     sweep_value: 0.001
   - name: glass_0.003
     lighting: lighting/direct_sunlight.yaml
     lighting_overrides: {window_transmission: 0.003}
-    sun_range: {azimuth_deg: [95, 125], elevation_deg: [35, 55]}
+    sun_range: {compass_azimuth_deg: [165, 195], elevation_deg: [35, 55]}
     sweep_value: 0.003
   - name: glass_0.01
     lighting: lighting/direct_sunlight.yaml
     lighting_overrides: {window_transmission: 0.01}
-    sun_range: {azimuth_deg: [95, 125], elevation_deg: [35, 55]}
+    sun_range: {compass_azimuth_deg: [165, 195], elevation_deg: [35, 55]}
     sweep_value: 0.01
   - name: glass_0.03
     lighting: lighting/direct_sunlight.yaml
     lighting_overrides: {window_transmission: 0.03}
-    sun_range: {azimuth_deg: [95, 125], elevation_deg: [35, 55]}
+    sun_range: {compass_azimuth_deg: [165, 195], elevation_deg: [35, 55]}
     sweep_value: 0.03
   - name: glass_0.1
     lighting: lighting/direct_sunlight.yaml
     lighting_overrides: {window_transmission: 0.1}
-    sun_range: {azimuth_deg: [95, 125], elevation_deg: [35, 55]}
+    sun_range: {compass_azimuth_deg: [165, 195], elevation_deg: [35, 55]}
     sweep_value: 0.1
   - name: glass_0.3
     lighting: lighting/direct_sunlight.yaml
     lighting_overrides: {window_transmission: 0.3}
-    sun_range: {azimuth_deg: [95, 125], elevation_deg: [35, 55]}
+    sun_range: {compass_azimuth_deg: [165, 195], elevation_deg: [35, 55]}
     sweep_value: 0.3
   - name: glass_0.8
     lighting: lighting/direct_sunlight.yaml
     lighting_overrides: {window_transmission: 0.8}
-    sun_range: {azimuth_deg: [95, 125], elevation_deg: [35, 55]}
+    sun_range: {compass_azimuth_deg: [165, 195], elevation_deg: [35, 55]}
     sweep_value: 0.8

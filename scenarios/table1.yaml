@@ -14,7 +14,7 @@ conditions:
     paper: {successes: 27, trials: 30}
   - name: direct_sunlight
     lighting: lighting/direct_sunlight.yaml
-    sun_range: {azimuth_deg: [95, 125], elevation_deg: [35, 55]}  # around noon, through the windows
+    sun_range: {compass_azimuth_deg: [165, 195], elevation_deg: [35, 55]}  # noon, one sky
     paper: {successes: 3, trials: 30}
   - name: night
     lighting: lighting/night.yaml

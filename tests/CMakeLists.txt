@@ -52,6 +52,7 @@ corridor_test(sim_tests
     sim/experiment/trial_faults_test.cpp
     sim/experiment/trial_outcome_test.cpp
     sim/experiment/trial_record_json_test.cpp
+    sim/experiment/sun_exposure_test.cpp
     sim/experiment/trial_test.cpp
     sim/geometry/exact_box_test.cpp
     sim/geometry/solar_position_test.cpp

@@ -6,6 +6,7 @@ corridor:
   width_m: 1.9
   wall_height_m: 2.6
   wall_thickness_m: 0.12
+bearing_deg: 90  # runs east: its right wall and end window face south, to the noon sun
 skirting:
   height_m: 0.08
   thickness_m: 0.012

@@ -7,6 +7,7 @@ corridor:
   width_m: 2.5
   wall_height_m: 2.7
   wall_thickness_m: 0.12
+bearing_deg: 270  # runs west: its left wall and windows face south, to the noon sun
 skirting:
   height_m: 0.10
   thickness_m: 0.015

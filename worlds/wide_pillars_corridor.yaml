@@ -7,6 +7,7 @@ corridor:
   width_m: 3.2
   wall_height_m: 3.0
   wall_thickness_m: 0.15
+bearing_deg: 270  # runs west: its left wall and windows face south, to the noon sun
 skirting:
   height_m: 0.12
   thickness_m: 0.02

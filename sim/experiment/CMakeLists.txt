@@ -10,6 +10,7 @@ add_library(corridor_experiment
   study_merge.cpp
   study_folder.cpp
   study_report.cpp
+  sun_exposure.cpp
   trial.cpp
   trial_draws.cpp
   trial_outcome.cpp

@@ -22,6 +22,7 @@ StudyDescription describeStudy(const spec::StudySpec& study, const std::string& 
     d.conditions.push_back(c.name);
     if (c.paper.successes >= 0) d.paper[c.name] = c.paper;
     if (c.sweep_value) d.sweep_values[c.name] = *c.sweep_value;
+    if (!c.baseline.empty()) d.baselines[c.name] = c.baseline;
   }
   d.sweep_axis = study.sweep_axis;
   d.study_file = fs::absolute(study_file).lexically_normal().string();
@@ -45,6 +46,8 @@ std::string studyJson(const StudyDescription& d) {
     for (const auto& name : d.conditions) values[name] = d.sweep_values.at(name);
     j["sweep_values"] = values;
   }
+  // Absent without baselines, so that other studies' study.json stays as it was.
+  if (!d.baselines.empty()) j["baselines"] = d.baselines;
   j["study_file"] = d.study_file;
   j["trials"] = d.trials;
   j["shard"] = d.shard;
@@ -71,6 +74,9 @@ StudyDescription readStudyJson(const fs::path& path) {
       for (const auto& [name, value] : j.at("sweep_values").items())
         d.sweep_values[name] = value.get<double>();
     }
+    if (j.contains("baselines")) {
+      d.baselines = j.at("baselines").get<std::map<std::string, std::string>>();
+    }
     d.study_file = j.value("study_file", "");
     d.trials = j.value("trials", 0);
     d.shard = j.value("shard", "0/1");
@@ -83,7 +89,7 @@ StudyDescription readStudyJson(const fs::path& path) {
 
 std::vector<ConditionSummary> summariseStudy(const StudyDescription& d,
                                              const std::vector<TrialRecord>& records) {
-  return summarise(records, d.conditions, d.paper, d.sweep_values);
+  return summarise(records, d.conditions, d.paper, d.sweep_values, d.baselines);
 }
 
 void writeStudyResults(const fs::path& dir, const StudyDescription& d,
@@ -177,7 +183,8 @@ MergedShards readShards(const std::vector<fs::path>& dirs) {
       merged.description.shard = "merged";
     } else if (d.name != merged.description.name || d.conditions != merged.description.conditions ||
                d.sweep_axis != merged.description.sweep_axis ||
-               d.sweep_values != merged.description.sweep_values) {
+               d.sweep_values != merged.description.sweep_values ||
+               d.baselines != merged.description.baselines) {
       throw std::runtime_error(dirs[i].string() + ": comes from another study than " +
                                dirs[0].string());
     } else if (arithmeticClassOf(d.build) != arithmeticClassOf(merged.description.build)) {

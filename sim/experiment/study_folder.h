@@ -25,6 +25,7 @@ struct StudyDescription {
   std::map<std::string, spec::PaperCount> paper;
   std::string sweep_axis;                      ///< empty when the study is not a sweep
   std::map<std::string, double> sweep_values;  ///< condition -> value, for a sweep
+  std::map<std::string, std::string> baselines;  ///< condition -> the condition it is set beside
   std::string study_file;
   int trials = 0;                ///< per condition
   std::string shard = "0/1";     ///< "K/N", or "merged" for a folder merge wrote (not resumable)

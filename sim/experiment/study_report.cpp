@@ -1,5 +1,6 @@
 #include "sim/experiment/study_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -50,6 +51,59 @@ std::string markdownCell(const std::string& s) {
 
 double mean(double sum, int count) { return count > 0 ? sum / count : kNaN; }
 
+// Sets each condition beside its baseline's counts by Fisher's test.
+void setBaselines(std::vector<ConditionSummary>& summaries,
+                  const std::map<std::string, std::size_t>& index,
+                  const std::map<std::string, std::string>& baselines) {
+  for (ConditionSummary& s : summaries) s.baseline_fisher_p = kNaN;
+  for (const auto& [name, baseline] : baselines) {
+    const auto self = index.find(name);
+    const auto other = index.find(baseline);
+    if (self == index.end() || other == index.end() || name == baseline) {
+      throw std::invalid_argument("baseline of \"" + name + "\": \"" + baseline +
+                                  "\" is not another condition of the study");
+    }
+    ConditionSummary& s = summaries[self->second];
+    const ConditionSummary& b = summaries[other->second];
+    s.baseline = baseline;
+    s.baseline_successes = b.successes;
+    s.baseline_trials = b.trials;
+    s.baseline_fisher_p = fisherExactTwoSided(s.successes, s.trials, b.successes, b.trials);
+  }
+}
+
+// Each condition with a baseline: its count, the baseline's, and Fisher's p between them.
+std::string baselineTable(const std::vector<ConditionSummary>& summaries) {
+  std::string md =
+      "| condition | successes/trials | baseline | its successes/trials | Fisher p |\n"
+      "|---|---|---|---|---|\n";
+  for (const auto& s : summaries) {
+    if (s.baseline.empty()) continue;
+    md += "| " + markdownCell(s.name) + " | " + std::to_string(s.successes) + "/" +
+          std::to_string(s.trials) + " | " + markdownCell(s.baseline) + " | " +
+          std::to_string(s.baseline_successes) + "/" + std::to_string(s.baseline_trials) + " | " +
+          pValue(s.baseline_fisher_p) + " |\n";
+  }
+  return md;
+}
+
+// Per condition and corridor: the mean fraction of frames in which the sun reached the robot, and
+// the trials in which it never did.
+std::string exposureTable(const std::vector<ConditionSummary>& summaries) {
+  std::string md =
+      "The fraction of frames in which the sun lit the robot's footprint or the floor 2 m ahead "
+      "of it.\n\n| condition | corridor | trials | mean exposure | never exposed |\n"
+      "|---|---|---|---|---|\n";
+  for (const auto& s : summaries) {
+    for (const auto& [world, exposure] : s.exposure_by_world) {
+      md += "| " + markdownCell(s.name) + " | " + markdownCell(world) + " | " +
+            std::to_string(exposure.trials) + " | " + format("%.3f", exposure.mean) + " | " +
+            std::to_string(exposure.unexposed) + " |\n";
+    }
+  }
+  return md;
+}
+
 // The condition x cause table: the causes that occurred anywhere as columns, in precedence order.
 std::string causeTable(const std::vector<ConditionSummary>& summaries) {
   FailureCauseCounts all;
@@ -85,7 +139,8 @@ std::string causeTable(const std::vector<ConditionSummary>& summaries) {
 std::vector<ConditionSummary> summarise(const std::vector<TrialRecord>& records,
                                         const std::vector<std::string>& condition_order,
                                         const std::map<std::string, spec::PaperCount>& paper,
-                                        const std::map<std::string, double>& sweep_values) {
+                                        const std::map<std::string, double>& sweep_values,
+                                        const std::map<std::string, std::string>& baselines) {
   std::map<std::string, std::size_t> index;
   for (const auto& name : condition_order) {
     if (!index.emplace(name, index.size()).second) {
@@ -108,7 +163,7 @@ std::vector<ConditionSummary> summarise(const std::vector<TrialRecord>& records,
   }
 
   struct Sums {
-    double time_success = 0.0, dropout = 0.0, clearance = 0.0;
+    double time_success = 0.0, dropout = 0.0, clearance = 0.0, exposure = 0.0;
   };
   std::vector<ConditionSummary> summaries(condition_order.size());
   std::vector<Sums> sums(condition_order.size());
@@ -130,6 +185,11 @@ std::vector<ConditionSummary> summarise(const std::vector<TrialRecord>& records,
     }
     sum.dropout += r.mean_dropout_fraction;
     sum.clearance += r.min_clearance_m;
+    sum.exposure += r.sun_exposure;
+    WorldExposure& world = s.exposure_by_world[r.world];
+    ++world.trials;
+    world.mean += r.sun_exposure;  // a sum until divided below
+    if (!(r.sun_exposure > 0.0)) ++world.unexposed;
   }
 
   for (std::size_t i = 0; i < summaries.size(); ++i) {
@@ -140,6 +200,10 @@ std::vector<ConditionSummary> summarise(const std::vector<TrialRecord>& records,
     s.mean_time_s_success = mean(sums[i].time_success, s.successes);
     s.mean_dropout_fraction = mean(sums[i].dropout, s.trials);
     s.mean_min_clearance_m = mean(sums[i].clearance, s.trials);
+    s.mean_sun_exposure = mean(sums[i].exposure, s.trials);
+    for (auto& [world, exposure] : s.exposure_by_world) {
+      exposure.mean = mean(exposure.mean, exposure.trials);
+    }
     s.fisher_p = kNaN;
     if (const auto v = sweep_values.find(s.name); v != sweep_values.end())
       s.sweep_value = v->second;
@@ -154,13 +218,14 @@ std::vector<ConditionSummary> summarise(const std::vector<TrialRecord>& records,
       s.fisher_p = fisherExactTwoSided(s.successes, s.trials, s.paper.successes, s.paper.trials);
     }
   }
+  setBaselines(summaries, index, baselines);
   return summaries;
 }
 
 std::string summaryCsv(const std::vector<ConditionSummary>& summaries) {
   std::string csv =
       "condition,trials,successes,rate,wilson_low,wilson_high,paper_successes,paper_trials,"
-      "fisher_p,mean_min_clearance_m,mean_dropout_fraction,sweep_value\n";
+      "fisher_p,mean_min_clearance_m,mean_dropout_fraction,sweep_value,mean_sun_exposure\n";
   for (const auto& s : summaries) {
     const bool has_paper = s.paper.successes >= 0;
     csv += csvField(s.name) + ',' + std::to_string(s.trials) + ',' + std::to_string(s.successes) +
@@ -172,7 +237,8 @@ std::string summaryCsv(const std::vector<ConditionSummary>& summaries) {
            fixedOrEmpty(s.fisher_p, "%.6g") + ',' + fixedOrEmpty(s.mean_min_clearance_m, "%.6f") +
            ',' + fixedOrEmpty(s.mean_dropout_fraction, "%.6f") + ',' +
            // %.9g: the value as the study file wrote it, not rounded to a fixed grid.
-           (s.sweep_value ? format("%.9g", *s.sweep_value) : "") + '\n';
+           (s.sweep_value ? format("%.9g", *s.sweep_value) : "") + ',' +
+           fixedOrEmpty(s.mean_sun_exposure, "%.6f") + '\n';
   }
   return csv;
 }
@@ -221,6 +287,10 @@ std::string reportMarkdown(const std::string& study_name,
     md += "No failures.\n";
   }
   md += "\n## Failure causes\n\n" + causeTable(summaries);
+  const bool any_baseline = std::any_of(summaries.begin(), summaries.end(),
+                                        [](const ConditionSummary& s) { return !s.baseline.empty(); });
+  if (any_baseline) md += "\n## Against the baseline\n\n" + baselineTable(summaries);
+  md += "\n## Sun exposure\n\n" + exposureTable(summaries);
 
   if (!extra_lines.empty()) {
     md += '\n';

@@ -11,6 +11,8 @@
 #include "sensors/kinect.h"
 #include "sim/casting/embree_ray_caster.h"
 #include "sim/casting/kinect_environment.h"
+#include "sim/casting/sun_patches.h"
+#include "sim/experiment/sun_exposure.h"
 #include "sim/experiment/trial_draws.h"
 #include "sim/physics/solid_mesh.h"
 
@@ -45,8 +47,7 @@ Trial::Trial(const spec::ScenarioSpec& scenario, std::uint64_t trial_seed, std::
     world_spec.boxes[i].y_m = draws.boxes[i].y_m;
   }
   const nav::Pose2& start = draws.start;
-  if (draws.sun_azimuth_rad) lighting_.sun_azimuth_rad = *draws.sun_azimuth_rad;
-  if (draws.sun_elevation_rad) lighting_.sun_elevation_rad = *draws.sun_elevation_rad;
+  lighting_ = trialLighting(scenario_, draws);
 
   physics::PhysicsParams physics;
   physics.dt_s = scenario_.physics_dt_s;
@@ -54,6 +55,7 @@ Trial::Trial(const spec::ScenarioSpec& scenario, std::uint64_t trial_seed, std::
   robot_ = std::make_unique<physics::Pioneer>(*world_, scenario_.robot, start);
   sensing_ = std::make_unique<Sensing>(*world_, scenario_.kinect, scenario_.robot.kinect,
                                        trial_seed, lighting_);
+  sunlit_patches_ = casting::sunlitFloorPatches(world_spec, lighting_);
   navigator_ = std::make_unique<nav::Navigator>(scenario_.navigation);
 
   steps_per_frame_ = std::max(1L, std::lround(1.0 / (scenario_.kinect.rate_hz * physics.dt_s)));
@@ -119,6 +121,10 @@ void Trial::senseAndDecide() {
   robot_->command(out.command);
   ++record_.frames;
   dropout_sum_ += sensing_->kinect.lastStats().dropoutFraction();
+  if (sunReachesRobot(sunlit_patches_, robot_->groundTruthPose(), scenario_.robot.footprint)) {
+    ++sunlit_frames_;
+  }
+  record_.sun_exposure = static_cast<double>(sunlit_frames_) / record_.frames;
   switch (out.perception_status) {
     case nav::PerceptionStatus::kNoFloor:
     case nav::PerceptionStatus::kEmptyFrame:

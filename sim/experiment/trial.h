@@ -112,6 +112,10 @@ class Trial {
   double last_progress_s_ = 0.0;
   double reference_y_m_ = 0.0;
   double dropout_sum_ = 0.0;
+  // The floor the sun lights through the windows (fixed for the trial), and the frames in which
+  // it reached the robot.
+  std::vector<std::vector<Eigen::Vector2d>> sunlit_patches_;
+  int sunlit_frames_ = 0;
   double reference_error_sq_sum_ = 0.0;
   int reference_samples_ = 0;
   nav::Pose2 last_pose_;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sensors/seed_mixing.h"
+#include "sim/geometry/solar_position.h"
 
 namespace corridor::sim::experiment {
 
@@ -59,6 +60,18 @@ TrialDraws drawTrial(const spec::ScenarioSpec& scenario, std::uint64_t trial_see
     draws.sun_elevation_rad = stream.uniform(r.sun_elevation_rad.min, r.sun_elevation_rad.max);
   }
   return draws;
+}
+
+sensors::Lighting trialLighting(const spec::ScenarioSpec& scenario, const TrialDraws& draws) {
+  sensors::Lighting lighting = scenario.lighting;
+  if (draws.sun_azimuth_rad) {
+    lighting.sun_azimuth_rad =
+        scenario.randomise.sun_azimuth_compass
+            ? geometry::worldAzimuthRad(scenario.world.bearing_rad, *draws.sun_azimuth_rad)
+            : *draws.sun_azimuth_rad;
+  }
+  if (draws.sun_elevation_rad) lighting.sun_elevation_rad = *draws.sun_elevation_rad;
+  return lighting;
 }
 
 }  // namespace corridor::sim::experiment

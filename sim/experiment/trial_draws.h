@@ -37,4 +37,9 @@ struct TrialDraws {
 /// elevation; a jitter of zero, or a sun left alone, takes no number from the stream.
 [[nodiscard]] TrialDraws drawTrial(const spec::ScenarioSpec& scenario, std::uint64_t trial_seed);
 
+/// The scenario's lighting with the drawn sun: a compass azimuth (randomise.sun_azimuth_compass)
+/// turned into the scenario's world by its bearing, a world azimuth taken as it is.
+[[nodiscard]] sensors::Lighting trialLighting(const spec::ScenarioSpec& scenario,
+                                              const TrialDraws& draws);
+
 }  // namespace corridor::sim::experiment

@@ -39,6 +39,9 @@ struct TrialRecord {
   int frames_one_wall = 0;
   int frames_no_walls = 0;
   double mean_dropout_fraction = 0.0;  ///< pixels without depth, averaged over frames
+  /// The fraction of frames in which the sun reached the robot (sunReachesRobot: its footprint
+  /// or the floor 2 m ahead sunlit).
+  double sun_exposure = 0.0;
   std::vector<TrajectorySample> trajectory;
 };
 

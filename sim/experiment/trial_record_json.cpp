@@ -31,6 +31,7 @@ constexpr const char* kKeys[] = {"condition",
                                  "frames_one_wall",
                                  "frames_no_walls",
                                  "mean_dropout_fraction",
+                                 "sun_exposure",
                                  "trajectory"};
 
 // JSON has no NaN or infinity, and nlohmann would write null for both; a failed trial may well
@@ -113,6 +114,7 @@ std::string toJsonLine(const TrialRecord& r) {
   j["frames_one_wall"] = r.frames_one_wall;
   j["frames_no_walls"] = r.frames_no_walls;
   j["mean_dropout_fraction"] = number(r.mean_dropout_fraction);
+  j["sun_exposure"] = number(r.sun_exposure);
   Json trajectory = Json::array();
   for (const auto& s : r.trajectory) {
     trajectory.push_back({number(s.t_s), number(s.x_m), number(s.y_m), number(s.yaw_rad)});
@@ -166,6 +168,7 @@ TrialRecord trialRecordFromJson(const std::string& line) {
   r.frames_one_wall = toInt(j.at("frames_one_wall"), "frames_one_wall");
   r.frames_no_walls = toInt(j.at("frames_no_walls"), "frames_no_walls");
   r.mean_dropout_fraction = toDouble(j.at("mean_dropout_fraction"), "mean_dropout_fraction");
+  r.sun_exposure = toDouble(j.at("sun_exposure"), "sun_exposure");
   const Json& trajectory = j.at("trajectory");
   if (!trajectory.is_array()) {
     throw std::runtime_error("trajectory: expected an array, got " + trajectory.dump());

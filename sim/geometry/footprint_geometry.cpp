@@ -15,9 +15,12 @@ double pointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
   return (a + t * ab - p).norm();
 }
 
-bool separatedAlongEdges(const Polygon& a, const Polygon& b) {
-  for (std::size_t i = 0; i < 4; ++i) {
-    const Eigen::Vector2d edge = a[(i + 1) % 4] - a[i];
+// Whether some edge normal of `a` separates the two corner sets (both convex, in order).
+template <class A, class B>
+bool separatedAlongEdges(const A& a, const B& b) {
+  const std::size_t n = a.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d edge = a[(i + 1) % n] - a[i];
     const Eigen::Vector2d normal(edge.y(), -edge.x());
     double min_a = std::numeric_limits<double>::infinity(), max_a = -min_a;
     double min_b = min_a, max_b = -min_a;
@@ -54,6 +57,11 @@ double polygonDistance(const Polygon& a, const Polygon& b) {
     }
   }
   return d;
+}
+
+bool convexOverlap(const std::vector<Eigen::Vector2d>& a, const Polygon& b) {
+  if (a.size() < 3) return false;
+  return !separatedAlongEdges(a, b) && !separatedAlongEdges(b, a);
 }
 
 }  // namespace corridor::sim::geometry

@@ -27,6 +27,9 @@ struct RandomisationSpec {
   double box_jitter_m = 0.0;        ///< every box moves by U(-j, j) in x and y (kept on the floor)
   bool sun_azimuth = false;         ///< draw the sun's azimuth from sun_azimuth_rad
   UniformRange sun_azimuth_rad;
+  /// sun_azimuth_rad is a compass azimuth (clockwise from north), turned into each trial's
+  /// world by its bearing, so that one sky serves corridors of different bearings.
+  bool sun_azimuth_compass = false;
   bool sun_elevation = false;  ///< draw the sun's elevation from sun_elevation_rad
   UniformRange sun_elevation_rad;
 };

@@ -175,11 +175,39 @@ class FieldReader {
   std::string prefix_;            // the keys from at_ to this struct, each followed by '.'
 };
 
+// The keys of NavigationAdditions' switches, from its field list.
+struct AdditionKeys {
+  std::vector<std::string> keys;
+  void flag(std::string_view key, const bool&, nav::Access = nav::Access::kFile) {
+    keys.emplace_back(key);
+  }
+};
+
+// paper_strict turns every addition off: an addition written true beside it in the same
+// mapping contradicts it, and fails at that key.
+void rejectAdditionsAgainstPaperStrict(const NodeRef& node) {
+  MapReader navigation(node);
+  const auto strict = navigation.optional("paper_strict");
+  const auto additions = navigation.optional("additions");
+  if (!strict || !additions || !strict->asBool() || !additions->node().IsMap()) return;
+  AdditionKeys names;
+  const nav::NavigationAdditions defaults;
+  nav::NavigationAdditions::fields(defaults, names);
+  MapReader written(*additions);
+  for (const std::string& key : names.keys) {
+    const auto value = written.optional(key);
+    if (value && value->asBool()) {
+      value->fail("cannot be true beside paper_strict: true, which turns every addition off");
+    }
+  }
+}
+
 // Applies a `navigation` mapping through NavigatorParams' field list.
 void readNavigation(const NodeRef& node, nav::NavigatorParams& n) {
   FieldReader reader(node);
   nav::NavigatorParams::fields(n, reader);
   reader.finish();
+  rejectAdditionsAgainstPaperStrict(node);
 }
 
 // The navigation parameters must suit the robot and the corridor. `at` is the navigation mapping

@@ -25,6 +25,9 @@ struct StudyCondition {
   /// The condition's value on the study's sweep axis; set for every condition of a sweep study
   /// (one with a sweep_axis) and for none of another.
   std::optional<double> sweep_value;
+  /// Another condition of the study this one is set beside by Fisher's test (an ablation's
+  /// all-on condition, say); empty for none.
+  std::string baseline;
 };
 
 /// Everything a study YAML file says.

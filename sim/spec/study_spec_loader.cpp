@@ -27,9 +27,16 @@ StudyCondition readCondition(const NodeRef& node, const ScenarioSpec& base) {
   if (auto sun = map.optional("sun_range")) {
     MapReader s(*sun);
     auto& r = c.scenario.randomise;
-    if (auto az = s.optional("azimuth_deg")) {
+    const auto world_azimuth = s.optional("azimuth_deg");
+    const auto compass_azimuth = s.optional("compass_azimuth_deg");
+    if (world_azimuth && compass_azimuth) {
+      compass_azimuth->fail("give azimuth_deg (in the world) or compass_azimuth_deg, not both");
+    }
+    if (world_azimuth || compass_azimuth) {
       r.sun_azimuth = true;
-      r.sun_azimuth_rad = spec::readDegreeRange(*az, {-360.0, 360.0});
+      r.sun_azimuth_compass = compass_azimuth.has_value();
+      r.sun_azimuth_rad = spec::readDegreeRange(compass_azimuth ? *compass_azimuth : *world_azimuth,
+                                                {-360.0, 360.0});
     }
     if (auto el = s.optional("elevation_deg")) {
       r.sun_elevation = true;
@@ -41,6 +48,7 @@ StudyCondition readCondition(const NodeRef& node, const ScenarioSpec& base) {
     spec::readNavigationOverrides(*navigation, c.scenario);
   }
   if (auto sweep = map.optional("sweep_value")) c.sweep_value = sweep->asNumber();
+  if (auto baseline = map.optional("baseline")) c.baseline = baseline->asString();
   if (auto paper = map.optional("paper")) {
     MapReader p(*paper);
     c.paper.trials = p.required("trials").asInteger(1, 1000000);
@@ -49,6 +57,23 @@ StudyCondition readCondition(const NodeRef& node, const ScenarioSpec& base) {
   }
   map.rejectUnknownKeys();
   return c;
+}
+
+// Each baseline must name another condition of the study.
+void checkBaselines(const NodeRef& nodes, const std::vector<StudyCondition>& conditions) {
+  const std::vector<NodeRef> elements = nodes.elements();
+  for (std::size_t i = 0; i < conditions.size(); ++i) {
+    const std::string& baseline = conditions[i].baseline;
+    if (baseline.empty()) continue;
+    const bool known = std::any_of(conditions.begin(), conditions.end(),
+                                   [&](const StudyCondition& c) { return c.name == baseline; });
+    if (!known || baseline == conditions[i].name) {
+      MapReader(elements[i])
+          .required("baseline")
+          .fail(known ? "a condition cannot be its own baseline"
+                      : "no condition of the study is named '" + baseline + "'");
+    }
+  }
 }
 
 StudySpec readStudy(const NodeRef& root) {
@@ -105,6 +130,7 @@ StudySpec readStudy(const NodeRef& root) {
     }
   }
   if (s.conditions.empty()) conditions.fail("a study needs at least one condition");
+  checkBaselines(conditions, s.conditions);
   map.rejectUnknownKeys();
   return s;
 }

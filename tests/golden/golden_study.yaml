@@ -16,7 +16,7 @@ conditions:
     paper: {successes: 27, trials: 30}
   - name: direct_sunlight
     lighting: ../../scenarios/lighting/direct_sunlight.yaml
-    sun_range: {azimuth_deg: [95, 125], elevation_deg: [35, 55]}
+    sun_range: {compass_azimuth_deg: [165, 195], elevation_deg: [35, 55]}
     paper: {successes: 3, trials: 30}
   - name: night
     lighting: ../../scenarios/lighting/night.yaml

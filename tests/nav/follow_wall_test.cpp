@@ -190,6 +190,18 @@ TEST(FollowWallTest, NoWallsHoldsTheLastGoalMovedByOdometryThenReportsLostWalls)
             FollowWallStatus::kOneWall);
 }
 
+TEST(FollowWallTest, WithoutTheHoldAFrameWithNoLineLosesTheWallsAtOnce) {
+  FollowWallParams params;
+  params.hold_goal_without_walls = false;
+  FollowWall wall(params);
+  wall.update(wallLine(kLeftWallY, 0.0, 0.0), wallLine(kRightWallY, 0.0, 0.0), {}, 0.0);
+  SkirtingLine none;
+  // 0.1 s without a line, far inside the 2 s the hold would allow.
+  EXPECT_EQ(wall.update(none, none, {}, 0.1).status, FollowWallStatus::kLostWalls);
+  EXPECT_EQ(wall.update(none, wallLine(kRightWallY, 0.0, 0.0), {}, 0.2).status,
+            FollowWallStatus::kOneWall);
+}
+
 TEST(FollowWallTest, NothingEverSeenHeadsStraightAhead) {
   FollowWall wall;
   SkirtingLine none;
@@ -248,6 +260,24 @@ TEST(FollowWallTest, TurnedBackUpTheCorridorTheGoalStaysDownItOnTheFollowedSide)
     EXPECT_GT(goal.x_m, 1.0) << yaw_deg << ": down the corridor, as at the start";
     EXPECT_NEAR(goal.y_m, kRightWallY + kTdEff, 0.15) << yaw_deg;
   }
+}
+
+TEST(FollowWallTest, WithoutTurnBackEqs4To8LeadTheTurnedRobotBackUpTheCorridor) {
+  // turn_back off: the turned robot takes the wall on its right (the world's left wall) as the
+  // followed one and puts the goal 1.6 m ahead of itself, up the corridor. At 180 deg the
+  // world's left wall (y 1.7) is on its right: the goal is td_eff from it, 1.6 m behind the
+  // start in world x.
+  FollowWallParams params;
+  params.turn_back = false;
+  FollowWall wall(params);
+  wall.update(wallLine(kLeftWallY, 0.0, 0.0), wallLine(kRightWallY, 0.0, 0.0), {}, 0.0);
+  const double yaw = 180.0 * kDeg;
+  const FollowWallResult& r = wall.update(wallLine(kRightWallY, 0.0, yaw),
+                                          wallLine(kLeftWallY, 0.0, yaw), {0, 0, yaw}, 0.1);
+  ASSERT_TRUE(r.reference_valid);
+  const Pose2 goal = Pose2{0, 0, yaw}.compose({r.goal_base.x(), r.goal_base.y(), 0.0});
+  EXPECT_NEAR(goal.x_m, -1.6, 1e-9);
+  EXPECT_NEAR(goal.y_m, kLeftWallY - kTdEff, 1e-9);
 }
 
 }  // namespace

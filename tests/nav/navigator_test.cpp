@@ -347,5 +347,83 @@ TEST(NavigatorTest, ParamsValidateEveryPart) {
   }
 }
 
+// A frame with no floor in it: every pixel 2 m along the optical axis, a wall square to the
+// pitched camera (its normal is 12 deg off horizontal, far outside the floor's 10 deg prior).
+DepthFrame frameWithoutFloor(double stamp_s) {
+  DepthFrame frame;
+  frame.reset(testing::qvgaIntrinsics(), stamp_s);
+  std::fill(frame.depth_m.begin(), frame.depth_m.end(), 2.0f);
+  return frame;
+}
+
+TEST(NavigatorTest, WithoutAFloorTheNominalMountDrivesOnAndThePaperMethodStops) {
+  Navigator with;
+  const NavigatorOutput& on = with.step(frameWithoutFloor(0.0), CameraMount{}, {});
+  ASSERT_EQ(on.perception_status, PerceptionStatus::kNoFloor);
+  EXPECT_EQ(on.status, NavStatus::kDriving);
+  EXPECT_GT(on.command.linear_mps, 0.0);
+  EXPECT_GT(with.perception().result().obstacle_grid.occupiedCount(), 0);
+
+  NavigatorParams params;
+  params.additions.nominal_mount_without_floor = false;
+  Navigator without(params);
+  const NavigatorOutput& off = without.step(frameWithoutFloor(0.0), CameraMount{}, {});
+  EXPECT_EQ(off.perception_status, PerceptionStatus::kNoFloor);
+  EXPECT_EQ(off.status, NavStatus::kNoFloor);
+  EXPECT_EQ(name(off.status), "no_floor");
+  EXPECT_EQ(off.command.linear_mps, 0.0);
+  EXPECT_EQ(off.command.angular_radps, 0.0);
+  EXPECT_EQ(without.perception().result().obstacle_grid.occupiedCount(), 0);
+}
+
+TEST(NavigatorTest, WithoutTheHeldGoalAFrameWithNoLineStops) {
+  OccupancyGrid empty;
+  SkirtingLine none;
+  const SkirtingLine left = wallLine(1.7, {});
+  const SkirtingLine right = wallLine(-0.8, {});
+  Navigator holding;
+  holding.control(left, right, empty, {}, 0.0);
+  const NavigatorOutput& held = holding.control(none, none, empty, {}, 0.1);
+  EXPECT_EQ(held.status, NavStatus::kDriving);
+  EXPECT_GT(held.command.linear_mps, 0.0);
+
+  NavigatorParams params;
+  params.additions.hold_goal_without_walls = false;
+  Navigator paper(params);
+  paper.control(left, right, empty, {}, 0.0);
+  const NavigatorOutput& lost = paper.control(none, none, empty, {}, 0.1);
+  EXPECT_EQ(lost.status, NavStatus::kLostWalls);
+  EXPECT_EQ(lost.command.linear_mps, 0.0);
+}
+
+TEST(NavigatorTest, PaperStrictIsEveryAdditionOffWhateverTheSwitchesSay) {
+  NavigatorParams strict;
+  strict.paper_strict = true;  // every switch left on
+  NavigatorParams none;
+  none.additions = NavigationAdditions::none();
+  EXPECT_EQ(strict.effectiveAdditions(), NavigationAdditions::none());
+  EXPECT_EQ(NavigatorParams{}.effectiveAdditions(), NavigationAdditions{});
+  // Each component obeys its own switch.
+  for (const NavigatorParams& p : {strict, none}) {
+    const Navigator navigator(p);
+    const NavigatorParams& used = navigator.params();
+    EXPECT_FALSE(used.perception.nominal_mount_without_floor);
+    EXPECT_FALSE(used.follow_wall.hold_goal_without_walls);
+    EXPECT_FALSE(used.follow_wall.turn_back);
+    EXPECT_FALSE(used.nd.goal_side_clearance);
+    EXPECT_FALSE(used.velocity.symmetric_velocity);
+  }
+  const Navigator defaults;
+  EXPECT_TRUE(defaults.params().follow_wall.turn_back);
+  // The same closed loop, frame for frame.
+  const WorldBox box{4.0, 4.5, -1.0, -0.45};
+  const ClosedLoopStats a = runClosedLoop(strict, box, -0.65);
+  const ClosedLoopStats b = runClosedLoop(none, box, -0.65);
+  EXPECT_EQ(a.time_to_10m_s, b.time_to_10m_s);
+  EXPECT_EQ(a.min_box_clearance_m, b.min_box_clearance_m);
+  EXPECT_EQ(a.final_offset_m, b.final_offset_m);
+  EXPECT_EQ(a.situations, b.situations);
+}
+
 }  // namespace
 }  // namespace corridor::nav

@@ -100,6 +100,18 @@ TEST(NearnessDiagramTest, BoxBesideTheStraightPathLeadsAroundItEarlyNotStraightA
   EXPECT_NEAR(clear.theta_v_rad, 0.0, 1e-12);
 }
 
+TEST(NearnessDiagramTest, WithoutGoalSideClearanceTheBoxBesideThePathIsHsgrStraightOn) {
+  // goal_side_clearance off: Player's test alone. The box of the test above leaves the goal
+  // clear (1.6 m ahead, the box 0.4 m from it at the nearest) and no left obstacle narrows the
+  // way, so the goal is HSGR and the robot heads straight at it.
+  NdParams params;
+  params.goal_side_clearance = false;
+  NearnessDiagram nd(params);
+  const NdResult& r = nd.evaluate(gridWith({{1.2, 1.6, -0.6, -0.2}}), {1.6, 0.0});
+  EXPECT_EQ(name(r.situation), "HSGR");
+  EXPECT_NEAR(r.theta_v_rad, 0.0, 1e-12);
+}
+
 TEST(NearnessDiagramTest, NarrowGapBetweenTwoBoxesIsHsnrAlongItsBisector) {
   // Gap from y = -0.3 to 0.5 at x = 1.2 (0.8 m, wider than the robot); the goal hides behind the
   // left box, whose inner edge is the nearest discontinuity.

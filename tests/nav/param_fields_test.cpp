@@ -42,6 +42,8 @@ std::vector<testing::Expected<FollowWallParams>> followWallFields() {
                       range('(', kPi / 4, kPi / 2, ']')),
       // Loader > 0, validate() >= 0.
       CORRIDOR_NUMBER(P, lost_walls_timeout_s, "lost_walls_timeout_s", greaterThan(0.0)),
+      CORRIDOR_MEMBER(P, hold_goal_without_walls, "hold_goal_without_walls", Kind::kFlag),
+      CORRIDOR_MEMBER(P, turn_back, "turn_back", Kind::kFlag),
   };
 }
 
@@ -65,6 +67,7 @@ std::vector<testing::Expected<NdParams>> ndFields() {
       CORRIDOR_NUMBER(P, wide_valley_fraction, "wide_valley_fraction", range('(', 0.0, 1.0, ')')),
       CORRIDOR_NUMBER(P, discontinuity_m, "discontinuity_m", atLeast(0.0)),
       CORRIDOR_MEMBER(P, footprint, "footprint", Kind::kGroup),
+      CORRIDOR_MEMBER(P, goal_side_clearance, "goal_side_clearance", Kind::kFlag),
   };
 }
 
@@ -74,6 +77,7 @@ std::vector<testing::Expected<VelocityParams>> velocityFields() {
       CORRIDOR_NUMBER(P, max_linear_mps, "max_linear_mps", greaterThan(0.0)),
       CORRIDOR_NUMBER(P, max_angular_radps, "max_angular_deg_s", greaterThan(0.0)),
       CORRIDOR_NUMBER(P, security_distance_m, "security_distance_m", greaterThan(0.0)),
+      CORRIDOR_MEMBER(P, symmetric_velocity, "symmetric_velocity", Kind::kFlag),
   };
 }
 
@@ -138,6 +142,7 @@ std::vector<testing::Expected<PerceptionParams>> perceptionFields() {
       lowEndRuled(
           CORRIDOR_NUMBER(P, obstacle_max_height_m, "obstacle_max_height_m", greaterThan(0.0))),
       CORRIDOR_MEMBER(P, grid, "grid", Kind::kGroup),
+      CORRIDOR_MEMBER(P, nominal_mount_without_floor, "nominal_mount_without_floor", Kind::kFlag),
   };
 }
 
@@ -151,6 +156,19 @@ std::vector<testing::Expected<NavigatorParams>> navigatorFields() {
       CORRIDOR_MEMBER(P, stop_when_lost, "stop_when_lost", Kind::kFlag),
       CORRIDOR_NUMBER(P, no_valley_turn_fraction, "no_valley_turn_fraction",
                       range('[', 0.0, 1.0, ']')),
+      CORRIDOR_MEMBER(P, additions, "additions", Kind::kGroup),
+      CORRIDOR_MEMBER(P, paper_strict, "paper_strict", Kind::kFlag),
+  };
+}
+
+std::vector<testing::Expected<NavigationAdditions>> additionsFields() {
+  using P = NavigationAdditions;
+  return {
+      CORRIDOR_MEMBER(P, nominal_mount_without_floor, "nominal_mount_without_floor", Kind::kFlag),
+      CORRIDOR_MEMBER(P, hold_goal_without_walls, "hold_goal_without_walls", Kind::kFlag),
+      CORRIDOR_MEMBER(P, turn_back, "turn_back", Kind::kFlag),
+      CORRIDOR_MEMBER(P, goal_side_clearance, "goal_side_clearance", Kind::kFlag),
+      CORRIDOR_MEMBER(P, symmetric_velocity, "symmetric_velocity", Kind::kFlag),
   };
 }
 
@@ -171,6 +189,7 @@ TEST(ParamFields, EveryMemberIsVisitedOnceUnderItsKey) {
   testing::expectFieldList(gridFields());
   testing::expectFieldList(perceptionFields());
   testing::expectFieldList(navigatorFields());
+  testing::expectFieldList(additionsFields());
   testing::expectFieldList(odometryFields());
 }
 

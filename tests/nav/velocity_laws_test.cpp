@@ -50,6 +50,22 @@ TEST(VelocityLawsTest, SymmetricInThetaAndClipped) {
   EXPECT_NEAR(velocityLaw(p, 3.0, false, 1).angular_radps, 1.0, 1e-12);
 }
 
+TEST(VelocityLawsTest, AsPrintedEq9DrivesFasterTurningRightCappedAtVmax) {
+  // symmetric_velocity off: v = v_max Abs(1 - 2 theta/pi), capped at v_max. At theta = pi/4 the
+  // factor is 1/2 (0.375 m/s); at -pi/4 it is 3/2, capped: 0.75 m/s; at -pi/2 it is 2, capped.
+  // The symmetric law gives 0.375 m/s for both signs.
+  VelocityParams p;
+  p.symmetric_velocity = false;
+  EXPECT_NEAR(velocityLaw(p, kPi / 4, false, 1).linear_mps, 0.375, 1e-12);
+  EXPECT_NEAR(velocityLaw(p, -kPi / 4, false, 1).linear_mps, 0.75, 1e-12);
+  EXPECT_NEAR(velocityLaw(p, -kPi / 2, false, 1).linear_mps, 0.75, 1e-12);
+  EXPECT_NEAR(velocityLaw(p, kPi / 2, false, 1).linear_mps, 0.0, 1e-12);
+  // theta = -pi/8: factor 5/4 capped; low safety at d_b = 0.1 m (d_s 0.25) scales it by 0.4.
+  EXPECT_NEAR(velocityLaw(p, -kPi / 8, true, 0.1).linear_mps, 0.3, 1e-12);
+  // Eq. 10 is the same either way.
+  EXPECT_NEAR(velocityLaw(p, -kPi / 4, false, 1).angular_radps, -0.5, 1e-12);
+}
+
 TEST(VelocityLawsTest, ParamsValidate) {
   VelocityParams p;
   p.max_linear_mps = 0.0;

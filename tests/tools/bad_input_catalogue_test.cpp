@@ -183,6 +183,13 @@ TEST_F(BadInputCatalogue, EveryBadFileIsNamedAtItsLineColumnAndKey) {
       {"st_sun_range.yaml",
        edit(study, "{name: night}", "{name: night, sun_range: {azimuth_deg: [100, 90]}}"),
        "6:44: conditions[0].sun_range.azimuth_deg: expected [min, max] with min <= max"},
+      {"st_baseline.yaml", edit(study, "{name: night}", "{name: night, baseline: dusk}"),
+       "6:29: conditions[0].baseline: no condition of the study is named 'dusk'"},
+      {"st_sun_compass.yaml",
+       edit(study, "{name: night}",
+            "{name: night, sun_range: {azimuth_deg: [90, 100], compass_azimuth_deg: [170, 190]}}"),
+       "6:76: conditions[0].sun_range.compass_azimuth_deg: give azimuth_deg (in the world) or "
+       "compass_azimuth_deg, not both"},
       {"st_worlds.yaml", study + "worlds: [nope.yaml]\n", "7:10: worlds[0]: no such file"},
   };
   ASSERT_GE(cases.size(), 40u);

@@ -114,10 +114,10 @@ TEST(StudyReport, CsvHasTheFixedColumnsAndOneRowPerCondition) {
       experiment::summarise(tableOne(), kOrder, {{"daylight", {27, 30}}, {"night", {28, 30}}});
   EXPECT_EQ(experiment::summaryCsv(s),
             "condition,trials,successes,rate,wilson_low,wilson_high,paper_successes,paper_trials,"
-            "fisher_p,mean_min_clearance_m,mean_dropout_fraction,sweep_value\n"
-            "daylight,30,27,0.900000,0.743789,0.965400,27,30,1,0.245000,0.050000,\n"
-            "direct_sunlight,30,3,0.100000,0.034600,0.256211,,,,0.300000,0.500000,\n"
-            "night,30,28,0.933333,0.786765,0.981523,28,30,1,0.200000,0.000000,\n");
+            "fisher_p,mean_min_clearance_m,mean_dropout_fraction,sweep_value,mean_sun_exposure\n"
+            "daylight,30,27,0.900000,0.743789,0.965400,27,30,1,0.245000,0.050000,,0.000000\n"
+            "direct_sunlight,30,3,0.100000,0.034600,0.256211,,,,0.300000,0.500000,,0.000000\n"
+            "night,30,28,0.933333,0.786765,0.981523,28,30,1,0.200000,0.000000,,0.000000\n");
 }
 
 TEST(StudyReport, SweepValuesGoToTheCsvAndAReportColumn) {
@@ -127,11 +127,12 @@ TEST(StudyReport, SweepValuesGoToTheCsvAndAReportColumn) {
   ASSERT_TRUE(s[1].sweep_value.has_value());
   EXPECT_DOUBLE_EQ(*s[1].sweep_value, 25.0);
   const std::string csv = experiment::summaryCsv(s);
-  EXPECT_NE(csv.find("\ndaylight,30,27,0.900000,0.743789,0.965400,,,,0.245000,0.050000,0\n"),
-            std::string::npos)
+  EXPECT_NE(
+      csv.find("\ndaylight,30,27,0.900000,0.743789,0.965400,,,,0.245000,0.050000,0,0.000000\n"),
+      std::string::npos)
       << csv;
-  EXPECT_NE(csv.find(",0.500000,25\n"), std::string::npos) << csv;
-  EXPECT_NE(csv.find(",2.5\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",0.500000,25,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",2.5,"), std::string::npos) << csv;
   const std::string md = experiment::reportMarkdown("sweep", s, {}, "sun, W/m^2");
   EXPECT_NE(md.find("| condition | sun, W/m^2 | successes/trials |"), std::string::npos) << md;
   EXPECT_NE(md.find("| direct_sunlight | 25 | 3/30 |"), std::string::npos) << md;
@@ -140,6 +141,37 @@ TEST(StudyReport, SweepValuesGoToTheCsvAndAReportColumn) {
       experiment::reportMarkdown("plain", experiment::summarise(tableOne(), kOrder, {}), {}, "sun")
           .find("sun |"),
       std::string::npos);
+}
+
+TEST(StudyReport, ABaselineSetsAConditionBesideAnotherByFisher) {
+  // daylight 27/30 against a baseline of 30/30: with 3 failures among 60 trials, 30 in each
+  // condition, the daylight condition holds k of them with probability C(30,k) C(30,3-k) /
+  // C(60,3) = 4060, 13050, 13050, 4060 over 34220 for k = 0..3. Its k = 3 (0.118644) and the
+  // as extreme k = 0 give the two-sided p = 8120 / 34220 = 0.237288.
+  auto records = tableOne();
+  for (auto& r : records) {
+    if (r.condition == "direct_sunlight") r.outcome = TrialOutcome::kSuccess;
+  }
+  const auto s = experiment::summarise(records, kOrder, {}, {}, {{"daylight", "direct_sunlight"}});
+  EXPECT_EQ(s[0].baseline, "direct_sunlight");
+  EXPECT_EQ(s[0].baseline_successes, 30);
+  EXPECT_EQ(s[0].baseline_trials, 30);
+  EXPECT_NEAR(s[0].baseline_fisher_p, 8120.0 / 34220.0, 1e-12);
+  EXPECT_TRUE(std::isnan(s[2].baseline_fisher_p));
+  const std::string md = experiment::reportMarkdown("ablation", s, {});
+  EXPECT_NE(md.find("## Against the baseline\n\n| condition | successes/trials | baseline | its "
+                    "successes/trials | Fisher p |\n|---|---|---|---|---|\n| daylight | 27/30 | "
+                    "direct_sunlight | 30/30 | 0.237 |\n\n"),
+            std::string::npos)
+      << md;
+  // Without baselines there is no such section.
+  EXPECT_EQ(experiment::reportMarkdown("t", experiment::summarise(records, kOrder, {}), {})
+                .find("baseline"),
+            std::string::npos);
+  EXPECT_THROW((void)experiment::summarise(records, kOrder, {}, {}, {{"daylight", "dusk"}}),
+               std::invalid_argument);
+  EXPECT_THROW((void)experiment::summarise(records, kOrder, {}, {}, {{"night", "night"}}),
+               std::invalid_argument);
 }
 
 TEST(StudyReport, SweepValuesMustNameKnownConditionsAndBeFinite) {
@@ -159,6 +191,14 @@ TEST(StudyReport, MarkdownReportSetsTheResultsBesideThePaper) {
   // Make direct sunlight succeed every time, so its p-value is tiny.
   for (auto& r : records) {
     if (r.condition == "direct_sunlight") r.outcome = TrialOutcome::kSuccess;
+  }
+  // Two corridors, even and odd trials; the sun reaches the robot in the even one.
+  for (auto& r : records) {
+    r.world = r.trial % 2 == 0 ? "even_corridor" : "odd_corridor";
+    if (r.condition == "direct_sunlight") r.sun_exposure = r.trial % 2 == 0 ? 0.6 : 0.0;
+  }
+  for (auto& r : records) {
+    if (r.condition == "direct_sunlight" && r.trial == 1) r.sun_exposure = 0.3;
   }
   // Causes as the rules would give them: two collisions told apart, the rest stalled.
   for (auto& r : records) {
@@ -197,7 +237,24 @@ TEST(StudyReport, MarkdownReportSetsTheResultsBesideThePaper) {
       "| daylight | 1 | 1 | 1 |\n"
       "| night | 0 | 0 | 2 |\n"
       "\n"
+      "## Sun exposure\n"
+      "\n"
+      "The fraction of frames in which the sun lit the robot's footprint or the floor 2 m ahead "
+      "of it.\n"
+      "\n"
+      "| condition | corridor | trials | mean exposure | never exposed |\n"
+      "|---|---|---|---|---|\n"
+      "| daylight | even_corridor | 15 | 0.000 | 15 |\n"
+      "| daylight | odd_corridor | 15 | 0.000 | 15 |\n"
+      // 15 even trials at 0.6; 15 odd ones, one at 0.3: 0.3 / 15 = 0.02, 14 never exposed.
+      "| direct_sunlight | even_corridor | 15 | 0.600 | 0 |\n"
+      "| direct_sunlight | odd_corridor | 15 | 0.020 | 14 |\n"
+      "| night | even_corridor | 15 | 0.000 | 15 |\n"
+      "| night | odd_corridor | 15 | 0.000 | 15 |\n"
+      "\n"
       "![daylight](daylight.png)\n");
+  // Over the condition: (15 * 0.6 + 0.3) / 30 = 0.31.
+  EXPECT_NEAR(s[1].mean_sun_exposure, 0.31, 1e-12);
 }
 
 TEST(StudyReport, MarkdownListsFailureReasonsAlphabeticallyByName) {

@@ -39,6 +39,7 @@ experiment::TrialRecord sampleRecord() {
   r.frames_one_wall = 40;
   r.frames_no_walls = 2;
   r.mean_dropout_fraction = 0.4567891234567891;
+  r.sun_exposure = 2.0 / 3.0;
   r.trajectory = {{0.0, 0.5, -0.0, 0.0}, {0.1, 0.55, 1e-17, -3.141592653589793}};
   return r;
 }
@@ -62,6 +63,7 @@ void expectSame(const experiment::TrialRecord& a, const experiment::TrialRecord&
   EXPECT_EQ(a.frames_one_wall, b.frames_one_wall);
   EXPECT_EQ(a.frames_no_walls, b.frames_no_walls);
   EXPECT_TRUE(sameBits(a.mean_dropout_fraction, b.mean_dropout_fraction));
+  EXPECT_TRUE(sameBits(a.sun_exposure, b.sun_exposure));
   ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
   for (std::size_t i = 0; i < a.trajectory.size(); ++i) {
     EXPECT_TRUE(sameBits(a.trajectory[i].t_s, b.trajectory[i].t_s)) << i;
@@ -130,7 +132,7 @@ TEST(TrialRecordJson, LineHasTheKeysInTheFixedOrderOnOneLine) {
       "\"success\",\"collision_body\":\"\",\"cause\":\"\",\"time_s\":1.5,\"path_length_m\":0.0,"
       "\"min_clearance_m\":0.0,\"rms_reference_error_m\":0.0,\"frames\":0,"
       "\"frames_no_floor\":0,\"frames_one_wall\":0,\"frames_no_walls\":0,"
-      "\"mean_dropout_fraction\":0.0,\"trajectory\":[[0.0,1.0,2.0,0.25]]}");
+      "\"mean_dropout_fraction\":0.0,\"sun_exposure\":0.0,\"trajectory\":[[0.0,1.0,2.0,0.25]]}");
 }
 
 TEST(TrialRecordJson, RoundTripsEveryFieldBitForBit) {

@@ -112,6 +112,14 @@ TEST_F(BadScenario, ParameterFieldsFailAtTheirKeys) {
       {"navigation: {nd: {footprint: {front_m: 1}}}", "navigation.nd.footprint", "unknown key"},
       {"navigation: {follow_wall: {side: middle}}", "navigation.follow_wall.side",
        "must be one of left, right"},
+      {"navigation: {paper_strict: true, additions: {turn_back: true}}",
+       "navigation.additions.turn_back",
+       "cannot be true beside paper_strict: true, which turns every addition off"},
+      {"navigation: {additions: {held_goal: false}}", "navigation.additions.held_goal",
+       "unknown key"},
+      {"navigation: {paper_strict: 1}", "navigation.paper_strict", "expected true or false"},
+      {"navigation: {follow_wall: {turn_back: false}}", "navigation.follow_wall.turn_back",
+       "unknown key"},
       {"kinect: {min_depth_m: 5}", "kinect", "max_depth_m: must be > min_depth_m, got 4"},
       {"kinect: {min_depth_m: 1, max_depth_m: 0.9}", "kinect.max_depth_m",
        "must be > min_depth_m, got 0.9"},
@@ -130,6 +138,7 @@ TEST(ScenarioSpec, ParameterFieldsReadEveryKindOfKey) {
       "kinect: {resolution: vga, threads: 4, faults: {light: false}}\n"
       "navigation:\n"
       "  stop_when_lost: false\n"
+      "  additions: {turn_back: false, symmetric_velocity: false}\n"
       "  follow_wall: {side: left, perpendicular_angle_deg: 60}\n"
       "  nd: {sectors: 90}\n"
       "  velocity: {max_angular_deg_s: 57.29577951308232}\n"
@@ -141,6 +150,10 @@ TEST(ScenarioSpec, ParameterFieldsReadEveryKindOfKey) {
   EXPECT_FALSE(s.kinect.faults.light);
   EXPECT_TRUE(s.kinect.faults.axial_noise);
   EXPECT_FALSE(s.navigation.stop_when_lost);
+  EXPECT_FALSE(s.navigation.additions.turn_back);
+  EXPECT_FALSE(s.navigation.additions.symmetric_velocity);
+  EXPECT_TRUE(s.navigation.additions.hold_goal_without_walls);
+  EXPECT_FALSE(s.navigation.paper_strict);
   EXPECT_EQ(s.navigation.follow_wall.side, nav::WallSide::kLeft);
   // Degrees become radians by one product with pi/180, as before the field lists.
   constexpr double kDegToRad = 3.14159265358979323846 / 180.0;

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "sim/experiment/study.h"
+#include "sim/experiment/trial_draws.h"
 #include "sim/geometry/solar_position.h"
 #include "sim/spec/lighting_spec.h"
 #include "sim/spec/spec_error.h"
@@ -131,7 +132,11 @@ class SolarScenario : public ::testing::Test {
     std::filesystem::create_directories(dir_);
     std::ifstream paper(kSource + "/worlds/paper_corridor.yaml");
     std::ostringstream world;
-    world << paper.rdbuf() << "bearing_deg: 290\n";
+    std::string line;
+    while (std::getline(paper, line)) {
+      if (line.rfind("bearing_deg:", 0) != 0) world << line << '\n';  // the corridor's own
+    }
+    world << "bearing_deg: 290\n";
     std::ofstream(dir_ / "turned.yaml") << world.str();
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
@@ -159,12 +164,13 @@ TEST_F(SolarScenario, TheSunIsTurnedByTheScenariosWorld) {
 
 TEST_F(SolarScenario, AStudyTurnsTheSunAgainForEachOfItsWorlds) {
   spec::StudySpec study;
-  study.conditions.push_back({"solar", scenario(), {}, std::nullopt});
+  study.conditions.push_back({"solar", scenario(), {}, std::nullopt, ""});
   study.worlds = {spec::loadWorldSpec(kSource + "/worlds/paper_corridor.yaml"),
                   spec::loadWorldSpec((dir_ / "turned.yaml").string())};
   const double compass = *study.conditions[0].scenario.sun_compass_azimuth_rad;
-  const spec::ScenarioSpec north = experiment::trialScenario(study, study.conditions[0], 0);
-  EXPECT_NEAR(north.lighting.sun_azimuth_rad, geometry::worldAzimuthRad(0.0, compass), 1e-12);
+  const spec::ScenarioSpec west = experiment::trialScenario(study, study.conditions[0], 0);
+  EXPECT_NEAR(west.lighting.sun_azimuth_rad, geometry::worldAzimuthRad(270.0 * kDeg, compass),
+              1e-12);
   const spec::ScenarioSpec turned = experiment::trialScenario(study, study.conditions[0], 1);
   EXPECT_NEAR(turned.lighting.sun_azimuth_rad, 290.0 * kDeg - compass, 1e-12);
 }
@@ -174,7 +180,7 @@ TEST_F(SolarScenario, AnOverriddenAzimuthIsTheWorldsAndStaysSo) {
   EXPECT_FALSE(s.sun_compass_azimuth_rad.has_value());
   EXPECT_NEAR(s.lighting.sun_azimuth_rad, 100.0 * kDeg, 1e-12);
   spec::StudySpec study;
-  study.conditions.push_back({"solar", s, {}, std::nullopt});
+  study.conditions.push_back({"solar", s, {}, std::nullopt, ""});
   study.worlds = {spec::loadWorldSpec(kSource + "/worlds/paper_corridor.yaml")};
   EXPECT_NEAR(experiment::trialScenario(study, study.conditions[0], 0).lighting.sun_azimuth_rad,
               100.0 * kDeg, 1e-12);
@@ -192,6 +198,38 @@ TEST_F(SolarScenario, AStudyConditionTakesTheSolarPresetAndItsSunRange) {
   EXPECT_TRUE(s.randomise.sun_azimuth);
   EXPECT_NEAR(s.randomise.sun_azimuth_rad.min, 95.0 * kDeg, 1e-12);
   EXPECT_TRUE(s.randomise.sun_elevation);
+}
+
+TEST_F(SolarScenario, ACompassSunRangeIsTurnedIntoEachTrialsWorld) {
+  // One sky, the sun due south 45 deg up, over two corridors of different bearings: each trial's
+  // world azimuth is the compass azimuth turned by its own corridor's bearing.
+  std::ofstream(dir_ / "s.yaml") << "name: s\nworld: " << (dir_ / "turned.yaml").string()
+                                 << "\nrobot: " << kSource
+                                 << "/worlds/robots/pioneer2at.yaml\nlighting: " << kSource
+                                 << "/scenarios/lighting/direct_sunlight.yaml\n"
+                                    "start: {x_m: 0.8, y_m: -0.65}\n";
+  std::ofstream(dir_ / "study.yaml")
+      << "name: st\nscenario: s.yaml\ntrials: 2\nworlds: [" << (dir_ / "turned.yaml").string()
+      << ", " << kSource << "/worlds/narrow_doors_corridor.yaml]\nconditions:\n"
+      << "  - name: sky\n    sun_range: {compass_azimuth_deg: [180, 180], elevation_deg: [45, "
+         "45]}\n";
+  const spec::StudySpec study = spec::loadStudySpec((dir_ / "study.yaml").string());
+  const spec::StudyCondition& sky = study.conditions[0];
+  EXPECT_TRUE(sky.scenario.randomise.sun_azimuth_compass);
+  for (int i = 0; i < 2; ++i) {
+    const spec::ScenarioSpec s = experiment::trialScenario(study, sky, i);
+    const sensors::Lighting light =
+        experiment::trialLighting(s, experiment::drawTrial(s, experiment::trialSeed(1, "sky", i)));
+    // Compass 180 in a corridor whose +x points to bearing b: 180 - b clockwise from +x, which
+    // is b - 180 counter-clockwise (towards +y), wrapped into (-180, 180].
+    double expected_deg = s.world.bearing_rad / kDeg - 180.0;
+    if (expected_deg <= -180.0) expected_deg += 360.0;
+    if (expected_deg > 180.0) expected_deg -= 360.0;
+    EXPECT_NEAR(light.sun_azimuth_rad, expected_deg * kDeg, 1e-9) << s.world.name;
+    EXPECT_NEAR(light.sun_elevation_rad, 45.0 * kDeg, 1e-12);
+  }
+  EXPECT_NE(experiment::trialScenario(study, sky, 0).world.bearing_rad,
+            experiment::trialScenario(study, sky, 1).world.bearing_rad);
 }
 
 }  // namespace
