@@ -1,4 +1,5 @@
-# Noon sun shining in through the corridor's left-wall windows (the paper's failing condition),
+# Noon sun shining in through the corridor's windows (the paper's failing condition; Table 1 draws
+# its direction per trial from the sky, see table1.yaml),
 # with the diffuse daylight of daylight.yaml. The sun outside at 830 nm: ASTM G173 AM1.5 global
 # tilt, 0.916 W m^-2 nm^-1; through clear float glass, about 0.8 of it (low-E glass passes far
 # less; not measured for the paper's building). Sunlit floor patches light the walls beside them
