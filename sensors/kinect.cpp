@@ -165,6 +165,7 @@ struct Kinect::Impl {
   // made per strip from these, which is cheaper than reading a whole image of them back.
   std::vector<float> camera_ray_x_;
   std::vector<float> camera_ray_y_;
+  PinholeCamera camera_;  // the frame's camera for the caster: the rays above, posed
   // The ground truth, whole images, while recordGroundTruth is on.
   bool record_ground_truth_ = false;
   std::vector<std::int32_t> surface_id_;  // what each nominal ray met first; -1 for nothing
@@ -220,6 +221,14 @@ Kinect::Impl::Impl(const KinectParams& params, const nav::CameraMount& mount, st
   for (int v = 0; v < intrinsics_.height; ++v) {
     camera_ray_y_[v] = static_cast<float>((v - intrinsics_.cy_px) / intrinsics_.fy_px);
   }
+  camera_.ray_x = camera_ray_x_.data();
+  camera_.ray_y = camera_ray_y_.data();
+  camera_.width = intrinsics_.width;
+  camera_.height = intrinsics_.height;
+  camera_.fx_px = intrinsics_.fx_px;
+  camera_.fy_px = intrinsics_.fy_px;
+  camera_.cx_px = intrinsics_.cx_px;
+  camera_.cy_px = intrinsics_.cy_px;
   scratch_.resize(static_cast<std::size_t>(params_.threads));
   const double grazing_start = params_.grazing_start_deg * kDegToRad;
   angle_lateral_sigma_px_.resize(kAngleTableSize);
@@ -403,9 +412,8 @@ void Kinect::Impl::castAndDescribeRows(RayCaster& caster, int row_begin, int row
   scratch.world_rays.resize(count);
   scratch.hits.resize(count);
   worldRaysForRows(camera_ray_x_.data(), camera_ray_y_.data(), w, row_begin, row_end,
-                   T_world_camera_.linear().cast<float>(), scratch.camera_z.data(),
-                   scratch.world_rays);
-  caster.castRows(T_world_camera_.translation().cast<float>(), scratch.world_rays, w, scratch.hits);
+                   camera_.world_from_camera, scratch.camera_z.data(), scratch.world_rays);
+  caster.castCameraRows(camera_, row_begin, row_end, scratch.world_rays, scratch.hits);
   // Inputs are the strip's, outputs the ring's from the strip's first pixel on.
   TermRing& ring = scratch.ring;
   const std::size_t at = ringOffset(row_begin);
@@ -639,6 +647,9 @@ void Kinect::Impl::capture(RayCaster& caster, const Eigen::Isometry3d& T_world_b
                            std::uint64_t frame_index, double stamp_s, nav::DepthFrame& out) {
   T_world_camera_ = T_world_base * mount_.T_base_camera();
   caster.sync();
+  camera_.origin = T_world_camera_.translation().cast<float>();
+  camera_.world_from_camera = T_world_camera_.linear().cast<float>();
+  caster.prepareCamera(camera_);
   prepareSunBlinding(caster);
   out.intrinsics = intrinsics_;
   out.stamp_s = stamp_s;

@@ -282,9 +282,7 @@ CORRIDOR_VECTOR_KERNEL(sourceTermsForRow,
     const int row = v * w;  // images are far smaller than 2^31 pixels; int indices gather
     const int ring_row = (v & ring_mask) * w;
     int valid = 0, no_surface = 0, shadow = 0, dropped = 0, out_of_range = 0;
-    int sunlit = 0, sunlit_kept = 0, saturated = 0, low_contrast = 0, indirect = 0;
-#pragma omp simd reduction(+ : valid, no_surface, shadow, dropped, out_of_range, sunlit, \
-                               sunlit_kept, saturated, low_contrast, indirect)
+#pragma omp simd reduction(+ : valid, no_surface, shadow, dropped, out_of_range)
     for (int u = 0; u < w; ++u) {
       const int i = row + u;
       const std::uint64_t bits = PixelRandom::bits(c.frame_key, static_cast<std::uint64_t>(i));
@@ -315,10 +313,16 @@ CORRIDOR_VECTOR_KERNEL(sourceTermsForRow,
       shadow += surface & !lit;
       dropped += surface & lit & !kept;
       out_of_range += surface & lit & kept & !in_range;
+    }
+    // The light classes in a loop of their own: bytes beside the floats and 64-bit random words
+    // keep the loop above from vectorising.
+    int sunlit = 0, sunlit_kept = 0, saturated = 0, low_contrast = 0, indirect = 0;
+#pragma omp simd reduction(+ : sunlit, sunlit_kept, saturated, low_contrast, indirect)
+    for (int u = 0; u < w; ++u) {
       const int light = light_class[ring_row + u];
       const bool sun = (light & kSunlit) != 0;
       sunlit += sun;
-      sunlit_kept += sun & has_depth;
+      sunlit_kept += sun & !std::isnan(depth[row + u]);
       saturated += (light & kSaturated) != 0;
       low_contrast += (light & kLowContrast) != 0;
       indirect += (light & kIndirectLit) != 0;

@@ -15,6 +15,27 @@ struct Segment {
   Eigen::Vector3f to;
 };
 
+/// A pinhole camera's view: the rays of pixel (u, v) are world_from_camera * unit(ray_x[u],
+/// ray_y[v], 1) from `origin`, made in float exactly as the world rays handed with it. A caster
+/// that knows the camera may draw the scene into it instead of tracing each ray.
+struct PinholeCamera {
+  /// The optical centre, in the world frame.
+  Eigen::Vector3f origin = Eigen::Vector3f::Zero();
+  /// The optical frame's axes (x right, y down, z forward) in the world frame.
+  Eigen::Matrix3f world_from_camera = Eigen::Matrix3f::Identity();
+  /// Per column: the unnormalised ray's x, (u - cx) / fx; `width` entries.
+  const float* ray_x = nullptr;
+  /// Per row: the unnormalised ray's y, (v - cy) / fy; `height` entries.
+  const float* ray_y = nullptr;
+  int width = 0;
+  int height = 0;
+  /// The intrinsics the rays were made from (pixel centres at integer u and v).
+  double fx_px = 1.0;
+  double fy_px = 1.0;
+  double cx_px = 0.0;
+  double cy_px = 0.0;
+};
+
 /// Casts rays into a static-plus-boxes scene. Implementations live in sim/ (they know the world);
 /// the Kinect model uses only this interface. Whole images and batches go through one virtual call
 /// each, so no per-ray dispatch sits on the hot path. A caster may decide a ray that grazes a
@@ -33,6 +54,21 @@ class RayCaster {
   /// distinct outputs once sync() has returned.
   virtual void castRows(const Eigen::Vector3f& origin, const RayDirections& directions, int width,
                         HitImage& hits) = 0;
+
+  /// Tells the caster the camera whose rows castCameraRows will cast until the next call; call
+  /// once per frame, after sync() and before any castCameraRows. The default keeps nothing.
+  virtual void prepareCamera(const PinholeCamera& camera) { (void)camera; }
+
+  /// Casts rows [row_begin, row_end) of the prepared `camera`, whose unit world rays are
+  /// `world_rays` (row-major, the rows' pixels only), into `hits` (already sized): the same
+  /// answers castRows gives for those rays. The default calls castRows. Safe to call concurrently
+  /// with distinct outputs once prepareCamera has returned.
+  virtual void castCameraRows(const PinholeCamera& camera, int row_begin, int row_end,
+                              const RayDirections& world_rays, HitImage& hits) {
+    (void)row_begin;
+    (void)row_end;
+    castRows(camera.origin, world_rays, camera.width, hits);
+  }
 
   /// For each segment, writes 1 when any surface lies strictly between its ends, else 0
   /// (`blocked` is resized). Safe to call concurrently once sync() has returned.

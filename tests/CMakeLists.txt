@@ -38,6 +38,7 @@ corridor_test(sensors_tests SOURCES sensors/kinect_intrinsics_test.cpp sensors/k
 corridor_test(sim_tests
   SOURCES
     sim/casting/embree_ray_caster_test.cpp
+    sim/casting/raster_ray_caster_test.cpp
     sim/casting/kinect_world_test.cpp
     sim/casting/kinect_light_test.cpp
     sim/experiment/closed_loop_test.cpp

@@ -13,6 +13,7 @@
 #include "sim/casting/bullet_ray_caster.h"
 #include "sim/casting/embree_ray_caster.h"
 #include "sim/casting/kinect_environment.h"
+#include "sim/casting/raster_ray_caster.h"
 #include "sim/experiment/trial_record_json.h"
 #include "sim/io/atomic_file.h"
 #include "sim/io/depth_export.h"
@@ -45,8 +46,10 @@ int runCapture(const CaptureOptions& options, std::ostream& out, std::ostream& e
   std::unique_ptr<sensors::RayCaster> caster;
   if (options.caster == "bullet") {
     caster = std::make_unique<sim::casting::BulletRayCaster>(world);
-  } else {
+  } else if (options.caster == "embree") {
     caster = std::make_unique<sim::casting::EmbreeRayCaster>(world);
+  } else {
+    caster = std::make_unique<sim::casting::RasterRayCaster>(world);
   }
   sensors::KinectParams params;
   params.resolution = options.resolution == "qvga" ? sensors::KinectResolution::kQvga
@@ -100,8 +103,10 @@ Subcommand addCaptureCommand(CLI::App& app) {
   command->add_option("--resolution", o.resolution, "vga or qvga")
       ->check(CLI::IsMember({"vga", "qvga"}))
       ->capture_default_str();
-  command->add_option("--caster", o.caster, "embree (default) or bullet (reference)")
-      ->check(CLI::IsMember({"embree", "bullet"}))
+  command
+      ->add_option("--caster", o.caster,
+                   "raster (default; segments by Embree), embree or bullet (references)")
+      ->check(CLI::IsMember({"raster", "embree", "bullet"}))
       ->capture_default_str();
   command->add_flag("--no-faults", flags->no_faults, "ideal depth: every Kinect fault off");
   command->add_option("--seed", o.seed, "noise seed")->capture_default_str()->check(wholeSeed());

@@ -16,7 +16,7 @@ struct CaptureOptions {
   double y_m = 0.0;
   double yaw_rad = 0.0;
   std::string resolution = "vga";  ///< vga | qvga
-  std::string caster = "embree";   ///< embree | bullet
+  std::string caster = "raster";   ///< raster | embree | bullet
   bool faults = true;
   std::uint64_t seed = 1;
   std::string out_dir;

@@ -1,8 +1,12 @@
-# Rays through the world for the Kinect: the Embree caster (the product's), the Bullet caster (the
-# slow reference) and the sensor's environment built from a world and its lighting.
+# Rays through the world for the Kinect: the rasteriser (the product's primary visibility), the
+# Embree caster (its segments, and the reference), the Bullet caster (the slow reference) and the
+# sensor's environment built from a world and its lighting.
 add_library(corridor_casting
   bullet_ray_caster.cpp
+  caster_boxes.cpp
   embree_ray_caster.cpp
+  raster_faces.cpp
+  raster_ray_caster.cpp
   kinect_environment.cpp
   sun_patches.cpp
 )
@@ -15,4 +19,8 @@ target_link_libraries(corridor_casting PUBLIC corridor_physics corridor_spec cor
 # no errno or trap semantics on sqrt and division, and no FMA, so that the loop vectorises with the
 # same values in every clone.
 set_source_files_properties(embree_ray_caster.cpp PROPERTIES COMPILE_OPTIONS
+  "-O3;-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
+# The z-buffer's per-pixel arithmetic is plain IEEE float and double, without FMA, so that every
+# CPU and every vector width the compiler picks gives the same bits.
+set_source_files_properties(raster_faces.cpp raster_ray_caster.cpp PROPERTIES COMPILE_OPTIONS
   "-O3;-fno-math-errno;-fno-trapping-math;-ffp-contract=off")

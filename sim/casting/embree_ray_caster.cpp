@@ -10,6 +10,7 @@
 #include <string>
 
 #include "sensors/kernel_paths.h"
+#include "sim/casting/caster_boxes.h"
 #include "sim/geometry/exact_box.h"
 #include "sim/physics/solid_mesh.h"
 
@@ -188,9 +189,12 @@ void storeTile(const TileHits& tile_hits, int width, const TileBounds& tile,
 
 namespace {
 
-geometry::ExactBox exactBox(const Eigen::Isometry3d& pose, const Eigen::Vector3d& half_extents,
-                            int body) {
-  return geometry::makeExactBox(pose.linear(), pose.translation(), half_extents, body);
+// The pose a box was made from.
+Eigen::Isometry3d poseOf(const geometry::ExactBox& box) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = box.axes;
+  pose.translation() = box.center;
+  return pose;
 }
 
 Eigen::Vector3d grown(const Eigen::Vector3d& half_extents) {
@@ -225,30 +229,25 @@ struct EmbreeRayCaster::Impl {
     rtcSetSceneFlags(scene, RTC_SCENE_FLAG_DYNAMIC | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
     rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_MEDIUM);
 
+    CasterBoxes all = casterBoxes(world);
+    boxes = std::move(all.boxes);
     std::vector<Eigen::Vector3f> vertices;
     std::vector<std::array<std::uint32_t, 3>> triangles;
-    const auto& solids = world.solids();
-    for (std::size_t id = 0; id < solids.size(); ++id) {
-      const physics::Solid& s = solids[id];
-      if (s.mass_kg > 0.0) continue;
-      physics::appendBoxMesh(physics::solidPose(s), grown(s.half_extents_m), vertices, triangles);
-      boxes.push_back(exactBox(physics::solidPose(s), s.half_extents_m, static_cast<int>(id)));
+    for (int b = 0; b < all.static_count; ++b) {
+      physics::appendBoxMesh(poseOf(boxes[b]), grown(boxes[b].half_extents), vertices, triangles);
     }
     const unsigned static_id = attachMesh(vertices, triangles, RTC_BUILD_QUALITY_HIGH);
     first_box_of_geometry.resize(static_id + 1, 0);
 
-    for (std::size_t id = 0; id < solids.size(); ++id) {
-      const physics::Solid& s = solids[id];
-      if (s.mass_kg <= 0.0) continue;
+    for (int b = all.static_count; b < static_cast<int>(boxes.size()); ++b) {
       vertices.clear();
       triangles.clear();
-      const Eigen::Isometry3d pose = world.bodyPose(static_cast<int>(id));
-      physics::appendBoxMesh(pose, grown(s.half_extents_m), vertices, triangles);
+      const Eigen::Isometry3d pose = poseOf(boxes[b]);
+      physics::appendBoxMesh(pose, grown(boxes[b].half_extents), vertices, triangles);
       const unsigned geom_id = attachMesh(vertices, triangles, RTC_BUILD_QUALITY_LOW);
       if (first_box_of_geometry.size() <= geom_id) first_box_of_geometry.resize(geom_id + 1, 0);
-      first_box_of_geometry[geom_id] = static_cast<int>(boxes.size());
-      moving.push_back({static_cast<int>(boxes.size()), rtcGetGeometry(scene, geom_id), pose});
-      boxes.push_back(exactBox(pose, s.half_extents_m, static_cast<int>(id)));
+      first_box_of_geometry[geom_id] = b;
+      moving.push_back({b, rtcGetGeometry(scene, geom_id), pose});
     }
     rtcCommitScene(scene);
   }
@@ -310,7 +309,7 @@ void EmbreeRayCaster::sync() {
     const Eigen::Isometry3d pose = impl_->world.bodyPose(exact.body_id);
     if (pose.matrix() == box.pose.matrix()) continue;
     box.pose = pose;
-    exact = exactBox(pose, exact.half_extents, exact.body_id);
+    exact = movedBox(impl_->world, exact);
     vertices.clear();
     triangles.clear();
     physics::appendBoxMesh(pose, grown(exact.half_extents), vertices, triangles);

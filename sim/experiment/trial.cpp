@@ -9,8 +9,8 @@
 #include <stdexcept>
 
 #include "sensors/kinect.h"
-#include "sim/casting/embree_ray_caster.h"
 #include "sim/casting/kinect_environment.h"
+#include "sim/casting/raster_ray_caster.h"
 #include "sim/casting/sun_patches.h"
 #include "sim/experiment/sun_exposure.h"
 #include "sim/experiment/trial_draws.h"
@@ -32,7 +32,7 @@ struct Trial::Sensing {
     // Which body each pixel saw: the failure cause asks whether the body hit was in view.
     kinect.recordGroundTruth(true);
   }
-  casting::EmbreeRayCaster caster;
+  casting::RasterRayCaster caster;
   sensors::Kinect kinect;
 };
 

@@ -33,28 +33,31 @@ inline bool clipToSlab(double o, double d, double h, int axis, Slab& slab) {
   return true;
 }
 
-// The line's interval inside the box; false when it misses. Written component by component so
-// that no library or vector code changes the order of the operations. A box whose axes are the
-// world's skips the rotation, which gives the same bits (1 x + 0 y + 0 z is x).
+// The coordinate along box axis `a` of the vector (x, y, z) given relative to the box: written
+// component by component so that no library or vector code changes the order of the operations.
+// A box whose axes are the world's skips the rotation, which gives the same bits (1 x + 0 y + 0 z
+// is x).
+inline double alongAxis(const ExactBox& box, int a, double x, double y, double z) {
+  if (box.axis_aligned) return a == 0 ? x : (a == 1 ? y : z);
+  return box.axes(0, a) * x + box.axes(1, a) * y + box.axes(2, a) * z;
+}
+
+// The line's interval inside the box; false when it misses.
 bool lineInBox(const ExactBox& box, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                Slab& slab) {
-  const double rx = origin.x() - box.center.x();
-  const double ry = origin.y() - box.center.y();
-  const double rz = origin.z() - box.center.z();
+  const Eigen::Vector3d local = originInBox(box, origin);
   bool inside = true;
-  if (box.axis_aligned) {
-    inside = clipToSlab(rx, direction.x(), box.half_extents.x(), 0, slab) &&
-             clipToSlab(ry, direction.y(), box.half_extents.y(), 1, slab) &&
-             clipToSlab(rz, direction.z(), box.half_extents.z(), 2, slab);
-  } else {
-    for (int a = 0; a < 3 && inside; ++a) {
-      const double o = box.axes(0, a) * rx + box.axes(1, a) * ry + box.axes(2, a) * rz;
-      const double d = box.axes(0, a) * direction.x() + box.axes(1, a) * direction.y() +
-                       box.axes(2, a) * direction.z();
-      inside = clipToSlab(o, d, box.half_extents[a], a, slab);
-    }
+  for (int a = 0; a < 3 && inside; ++a) {
+    const double d = alongAxis(box, a, direction.x(), direction.y(), direction.z());
+    inside = clipToSlab(local[a], d, box.half_extents[a], a, slab);
   }
   return inside && slab.enter <= slab.exit;
+}
+
+// The normal of the face of `axis` that a ray with that axis' direction component meets first.
+Eigen::Vector3d faceNormalTowards(const ExactBox& box, int axis, double direction_in_box) {
+  const double sign = direction_in_box > 0.0 ? -1.0 : 1.0;
+  return sign * box.axes.col(axis);
 }
 
 }  // namespace
@@ -77,9 +80,70 @@ bool rayMeetsBox(const ExactBox& box, const Eigen::Vector3d& origin,
     axis = slab.exit_axis;
   }
   if (axis < 0) return false;  // behind the origin, or a direction parallel to every face
-  const double sign = slab.direction_in_box[axis] > 0.0 ? -1.0 : 1.0;
-  hit.normal = sign * box.axes.col(axis);
+  hit.normal = faceNormalTowards(box, axis, slab.direction_in_box[axis]);
   return true;
+}
+
+Eigen::Vector3d originInBox(const ExactBox& box, const Eigen::Vector3d& origin) {
+  const double rx = origin.x() - box.center.x();
+  const double ry = origin.y() - box.center.y();
+  const double rz = origin.z() - box.center.z();
+  return {alongAxis(box, 0, rx, ry, rz), alongAxis(box, 1, rx, ry, rz),
+          alongAxis(box, 2, rx, ry, rz)};
+}
+
+namespace {
+
+// clipToSlab's nearer end: the low face's when the ray runs up the axis.
+inline double entryDistance(double o, double d, double h) {
+  return d > 0.0 ? (-h - o) / d : (h - o) / d;
+}
+
+}  // namespace
+
+ExactBoxHit entryThroughFace(const ExactBox& box, const Eigen::Vector3d& origin_in_box,
+                             const Eigen::Vector3d& direction, int axis) {
+  const double d = alongAxis(box, axis, direction.x(), direction.y(), direction.z());
+  ExactBoxHit hit;
+  hit.distance = entryDistance(origin_in_box[axis], d, box.half_extents[axis]);
+  hit.normal = faceNormalTowards(box, axis, d);
+  return hit;
+}
+
+BoxFaceEntry boxFaceEntry(const ExactBox& box, const Eigen::Vector3d& origin_in_box, int axis) {
+  BoxFaceEntry face;
+  face.axis_direction = box.axes.col(axis);
+  face.half_extent = box.half_extents[axis];
+  face.origin_along_axis = origin_in_box[axis];
+  face.axis = axis;
+  face.axis_aligned = box.axis_aligned;
+  const Eigen::Vector3d down = faceNormalTowards(box, axis, -1.0);
+  const Eigen::Vector3d up = faceNormalTowards(box, axis, 1.0);
+  for (int k = 0; k < 3; ++k) {
+    face.normal_running_down[k] = static_cast<float>(down[k]);
+    face.normal_running_up[k] = static_cast<float>(up[k]);
+  }
+  return face;
+}
+
+void entriesThroughFaces(const BoxFaceEntry* faces, const std::int32_t* face_of_ray,
+                         const float* direction_x, const float* direction_y,
+                         const float* direction_z, std::size_t count, float* distance,
+                         float* normal_x, float* normal_y, float* normal_z) {
+  for (std::size_t k = 0; k < count; ++k) {
+    if (face_of_ray[k] < 0) continue;
+    const BoxFaceEntry& face = faces[face_of_ray[k]];
+    const double x = direction_x[k], y = direction_y[k], z = direction_z[k];
+    // alongAxis, from the face's column of axes.
+    const double d = face.axis_aligned ? (face.axis == 0 ? x : (face.axis == 1 ? y : z))
+                                       : face.axis_direction.x() * x + face.axis_direction.y() * y +
+                                             face.axis_direction.z() * z;
+    distance[k] = static_cast<float>(entryDistance(face.origin_along_axis, d, face.half_extent));
+    const float* normal = d > 0.0 ? face.normal_running_up : face.normal_running_down;
+    normal_x[k] = normal[0];
+    normal_y[k] = normal[1];
+    normal_z[k] = normal[2];
+  }
 }
 
 bool segmentCrossesBox(const ExactBox& box, const Eigen::Vector3d& from,

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
 
 namespace corridor::sim::geometry {
 
@@ -37,6 +39,44 @@ struct ExactBoxHit {
 /// the lowest axis.
 bool rayMeetsBox(const ExactBox& box, const Eigen::Vector3d& origin,
                  const Eigen::Vector3d& direction, ExactBoxHit& hit);
+
+/// The ray origin `origin` relative to the box's centre, along each of the box's axes, as
+/// rayMeetsBox works it out: a caster that meets many rays from one origin computes it once.
+Eigen::Vector3d originInBox(const ExactBox& box, const Eigen::Vector3d& origin);
+
+/// The hit rayMeetsBox reports for a ray that enters the box through the face of `axis` facing
+/// it (the ray from the origin whose originInBox is `origin_in_box`, along `direction`), with the
+/// same bits and one division instead of three slabs. Only meaningful when that face is where the
+/// ray enters: a rasteriser that knows the face uses it.
+ExactBoxHit entryThroughFace(const ExactBox& box, const Eigen::Vector3d& origin_in_box,
+                             const Eigen::Vector3d& direction, int axis);
+
+/// One face of a box prepared for entryThroughFaces: what the entry through it needs from the
+/// box and the rays' common origin.
+struct BoxFaceEntry {
+  /// The box's axis the face lies across, its column of axes and its half extent along it.
+  Eigen::Vector3d axis_direction = Eigen::Vector3d::UnitX();
+  double half_extent = 0.0;
+  /// originInBox(...)[axis]: the origin's coordinate along that axis.
+  double origin_along_axis = 0.0;
+  int axis = 0;
+  bool axis_aligned = false;
+  /// The normals rayMeetsBox reports for a ray running down and up the axis, as floats.
+  float normal_running_down[3] = {0.0f, 0.0f, 0.0f};
+  float normal_running_up[3] = {0.0f, 0.0f, 0.0f};
+};
+
+/// The face of `axis` of the box, for rays from the origin whose originInBox is `origin_in_box`.
+BoxFaceEntry boxFaceEntry(const ExactBox& box, const Eigen::Vector3d& origin_in_box, int axis);
+
+/// For each ray k of `count` (unit directions as float arrays) that enters its box through the
+/// face faces[face_of_ray[k]]: the distance and normal rayMeetsBox reports, as floats, with the
+/// same bits (entryThroughFace for many rays at once). A ray whose face index is negative is
+/// skipped.
+void entriesThroughFaces(const BoxFaceEntry* faces, const std::int32_t* face_of_ray,
+                         const float* direction_x, const float* direction_y,
+                         const float* direction_z, std::size_t count, float* distance,
+                         float* normal_x, float* normal_y, float* normal_z);
 
 /// True when the segment from `from` to `from + end_fraction * direction` crosses the box's
 /// surface (a segment wholly inside the box crosses none, as with a mesh of its faces).

@@ -17,26 +17,12 @@
 #include "sim/physics/solid_mesh.h"
 #include "sim/physics/world.h"
 #include "sim/spec/robot_spec.h"
+#include "tests/sim/casting/exact_oracle.h"
 
 namespace corridor::sim {
 namespace {
 
 const std::string kSource = CORRIDOR_SOURCE_DIR;
-
-// The world's boxes in the caster's order: static solids first, then the moving ones.
-std::vector<geometry::ExactBox> worldBoxes(const physics::World& world) {
-  std::vector<geometry::ExactBox> boxes;
-  for (int pass = 0; pass < 2; ++pass) {
-    for (std::size_t id = 0; id < world.solids().size(); ++id) {
-      const physics::Solid& s = world.solids()[id];
-      if ((s.mass_kg > 0.0) != (pass == 1)) continue;
-      const Eigen::Isometry3d pose =
-          pass == 0 ? physics::solidPose(s) : world.bodyPose(static_cast<int>(id));
-      boxes.push_back({pose.linear(), pose.translation(), s.half_extents_m, static_cast<int>(id)});
-    }
-  }
-  return boxes;
-}
 
 // A VGA pinhole camera's unit rays, 0.39 m above the floor at (x, y), turned by `yaw` and pitched
 // 12 degrees down.
@@ -77,17 +63,9 @@ int expectNearestExactHits(casting::EmbreeRayCaster& caster,
   int hits = 0;
   for (std::size_t i = 0; i < rays.size(); ++i) {
     const Eigen::Vector3d d(rays.x[i], rays.y[i], rays.z[i]);
-    double best = std::numeric_limits<double>::infinity();
-    int best_box = -1;
     geometry::ExactBoxHit best_hit;
-    for (std::size_t b = 0; b < boxes.size(); ++b) {
-      geometry::ExactBoxHit hit;
-      if (geometry::rayMeetsBox(boxes[b], origin.cast<double>(), d, hit) && hit.distance < best) {
-        best = hit.distance;
-        best_box = static_cast<int>(b);
-        best_hit = hit;
-      }
-    }
+    const int best_box = testing::nearestExactBox(boxes, origin.cast<double>(), d, best_hit);
+    const double best = best_hit.distance;
     if (best_box < 0) {
       EXPECT_EQ(image.surface_id[i], -1) << "pixel " << i;
       if (image.surface_id[i] != -1) return -1;
@@ -111,7 +89,7 @@ TEST(EmbreeRayCaster, EveryPixelIsTheNearestExactHitOverAllBoxes) {
   const physics::World world(spec::loadWorldSpec(kSource + "/worlds/paper_corridor.yaml"));
   casting::EmbreeRayCaster caster(world);
   caster.sync();
-  const std::vector<geometry::ExactBox> boxes = worldBoxes(world);
+  const std::vector<geometry::ExactBox> boxes = testing::worldBoxes(world);
   const Eigen::Vector3f origin(3.5f, -0.6f, 0.39f);
   int pixels = 0, hits = 0;
   // Down the corridor, towards the windows and the far wall, and back at the entrance.
@@ -134,7 +112,7 @@ TEST(EmbreeRayCaster, EveryPixelIsExactFromManyPosesInEveryCorridor) {
     const physics::World world(spec::loadWorldSpec(kSource + "/worlds/" + name + ".yaml"));
     casting::EmbreeRayCaster caster(world);
     caster.sync();
-    const std::vector<geometry::ExactBox> boxes = worldBoxes(world);
+    const std::vector<geometry::ExactBox> boxes = testing::worldBoxes(world);
     for (int k = 0; k < 40; ++k) {
       const Eigen::Vector3f origin(static_cast<float>(1.0 + 13.0 * unit(random)),
                                    static_cast<float>(-1.0 + 2.0 * unit(random)),
@@ -164,7 +142,7 @@ TEST(EmbreeRayCaster, APushedBoxIsExactWhereverItWent) {
       robot.afterPhysicsStep();
     }
     caster.sync();
-    const std::vector<geometry::ExactBox> boxes = worldBoxes(world);
+    const std::vector<geometry::ExactBox> boxes = testing::worldBoxes(world);
     const Eigen::Vector3d box = world.bodyPose(world.findBody("box_on_path")).translation();
     for (int k = 0; k < 4; ++k) {
       // From about a metre behind the box, looking at it.
@@ -182,7 +160,7 @@ TEST(EmbreeRayCaster, ASegmentIsBlockedExactlyWhenABoxSurfaceCrossesIt) {
   const physics::World world(spec::loadWorldSpec(kSource + "/worlds/paper_corridor.yaml"));
   casting::EmbreeRayCaster caster(world);
   caster.sync();
-  const std::vector<geometry::ExactBox> boxes = worldBoxes(world);
+  const std::vector<geometry::ExactBox> boxes = testing::worldBoxes(world);
   // Segments from points in the corridor to points beyond its left wall, where the windows are,
   // many of them through a window's frame.
   std::mt19937 random(5);
