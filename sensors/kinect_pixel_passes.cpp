@@ -314,18 +314,25 @@ CORRIDOR_VECTOR_KERNEL(sourceTermsForRow,
       dropped += surface & lit & !kept;
       out_of_range += surface & lit & kept & !in_range;
     }
-    // The light classes in a loop of their own: bytes beside the floats and 64-bit random words
-    // keep the loop above from vectorising.
+    // The light classes in loops of their own: bytes beside the floats and 64-bit random words
+    // keep the loop above from vectorising, and a byte loop that also reads the depth is not
+    // vectorised either. The classes are single bits (kinect_pixel_passes.h).
+    static_assert(kSunlit == 1 && kIndirectLit == 2 && kSaturated == 4 && kLowContrast == 8);
     int sunlit = 0, sunlit_kept = 0, saturated = 0, low_contrast = 0, indirect = 0;
-#pragma omp simd reduction(+ : sunlit, sunlit_kept, saturated, low_contrast, indirect)
+    const std::uint8_t* __restrict light_row = light_class + ring_row;
+#pragma omp simd reduction(+ : sunlit, saturated, low_contrast, indirect)
     for (int u = 0; u < w; ++u) {
-      const int light = light_class[ring_row + u];
-      const bool sun = (light & kSunlit) != 0;
-      sunlit += sun;
-      sunlit_kept += sun & !std::isnan(depth[row + u]);
-      saturated += (light & kSaturated) != 0;
-      low_contrast += (light & kLowContrast) != 0;
-      indirect += (light & kIndirectLit) != 0;
+      const int light = light_row[u];
+      sunlit += light & kSunlit;
+      indirect += (light >> 1) & 1;
+      saturated += (light >> 2) & 1;
+      low_contrast += (light >> 3) & 1;
+    }
+    if (sunlit > 0) {
+#pragma omp simd reduction(+ : sunlit_kept)
+      for (int u = 0; u < w; ++u) {
+        sunlit_kept += ((light_row[u] & kSunlit) != 0) & !std::isnan(depth[row + u]);
+      }
     }
     counts.pixels += w;
     counts.valid += valid;

@@ -23,4 +23,4 @@ set_source_files_properties(embree_ray_caster.cpp PROPERTIES COMPILE_OPTIONS
 # The z-buffer's per-pixel arithmetic is plain IEEE float and double, without FMA, so that every
 # CPU and every vector width the compiler picks gives the same bits.
 set_source_files_properties(raster_faces.cpp raster_ray_caster.cpp PROPERTIES COMPILE_OPTIONS
-  "-O3;-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
+  "-O3;-fopenmp-simd;-fno-math-errno;-fno-trapping-math;-ffp-contract=off;$<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>")

@@ -75,14 +75,23 @@ bool rowSpan(const RasterFace& face, const sensors::PinholeCamera& camera, const
   return true;
 }
 
+// One row's span of a face, drawn by drawSpan: the face's constants and the row's.
+struct SpanInputs {
+  float a[4];         // the edges' X coefficients
+  float row_term[4];  // the edges' b Y + c for the row
+  float p;            // 1/z = p X + row_depth
+  float row_depth;
+  float band;
+  std::int32_t face;
+  std::int32_t box;
+};
+
 // Draws one row's span of a face into the buffer (`at` is the row's first pixel). Branch-free, so
 // that it vectorises (on the AVX2 and AVX-512 paths: baseline x86-64 has no blend, and GCC keeps
 // the selects scalar there): every pixel of the span is read and written whether the face covers
 // it. Each path does the same IEEE operations, so every path gives the same bits.
-[[gnu::always_inline]] inline void drawSpanBody(const RasterFace& face, std::int32_t face_index,
-                                                const float* row_terms, float row_depth,
-                                                const float* ray_x, int first, int last,
-                                                DepthBuffer& buffer, std::size_t at) {
+[[gnu::always_inline]] inline void drawSpanBody(const SpanInputs& in, const float* ray_x, int first,
+                                                int last, DepthBuffer& buffer, std::size_t at) {
   float* __restrict inverse_z = buffer.inverse_z.data() + at;
   float* __restrict band = buffer.band.data() + at;
   std::int32_t* __restrict winner = buffer.face.data() + at;
@@ -90,20 +99,24 @@ bool rowSpan(const RasterFace& face, const sensors::PinholeCamera& camera, const
   float* __restrict rival = buffer.rival.data() + at;
   std::int32_t* __restrict rival_box = buffer.rival_box.data() + at;
   float* __restrict second_rival = buffer.second_rival.data() + at;
-  const float a0 = face.a[0], a1 = face.a[1], a2 = face.a[2], a3 = face.a[3];
-  const float r0 = row_terms[0], r1 = row_terms[1], r2 = row_terms[2], r3 = row_terms[3];
-  const float p = face.p, face_band = face.depth_band;
-  const std::int32_t box = face.box;
+  const float* __restrict columns = ray_x;
+  const float a0 = in.a[0], a1 = in.a[1], a2 = in.a[2], a3 = in.a[3];
+  const float r0 = in.row_term[0], r1 = in.row_term[1], r2 = in.row_term[2], r3 = in.row_term[3];
+  const float p = in.p, row_depth = in.row_depth, face_band = in.band;
+  const std::int32_t face = in.face, box = in.box;
+  const float lower = -kEdgeBand, upper = kEdgeBand;
+#pragma omp simd
   for (int u = first; u <= last; ++u) {
-    const float x = ray_x[u];
+    const float x = columns[u];
     const float old_z = inverse_z[u], old_band = band[u];
     const float old_rival = rival[u], old_second = second_rival[u];
     const std::int32_t old_face = winner[u], old_box = winner_box[u], old_rival_box = rival_box[u];
-    const float e =
-        std::min(std::min(a0 * x + r0, a1 * x + r1), std::min(a2 * x + r2, a3 * x + r3));
+    const float e01 = std::min(a0 * x + r0, a1 * x + r1);
+    const float e23 = std::min(a2 * x + r2, a3 * x + r3);
+    const float e = std::min(e01, e23);
     const float z_inverse = p * x + row_depth;
-    const bool candidate = e > -kEdgeBand;
-    const bool nearer = (e > kEdgeBand) & (z_inverse > old_z);
+    const bool candidate = e > lower;
+    const bool nearer = (e > upper) & (z_inverse > old_z);
     // What stops being the nearest candidate: the old winner when the face is nearer, else the
     // face itself (nothing when the face does not cover the pixel).
     const float displaced = nearer ? old_z + old_band : z_inverse + face_band;
@@ -115,15 +128,57 @@ bool rowSpan(const RasterFace& face, const sensors::PinholeCamera& camera, const
     rival[u] = largest ? loser : old_rival;
     inverse_z[u] = nearer ? z_inverse : old_z;
     band[u] = nearer ? face_band : old_band;
-    winner[u] = nearer ? face_index : old_face;
+    winner[u] = nearer ? face : old_face;
     winner_box[u] = nearer ? box : old_box;
   }
 }
 CORRIDOR_VECTOR_KERNEL(drawSpan,
-                       (const RasterFace& face, std::int32_t face_index, const float* row_terms,
-                        float row_depth, const float* ray_x, int first, int last,
+                       (const SpanInputs& in, const float* ray_x, int first, int last,
                         DepthBuffer& buffer, std::size_t at),
-                       (face, face_index, row_terms, row_depth, ray_x, first, last, buffer, at))
+                       (in, ray_x, first, last, buffer, at))
+
+// What decides each pixel (DepthBuffer::decided): its face when no rival comes within the face's
+// depth band, kTestTwoBoxes when one does, kScanEveryBox when two do or `everywhere` says so, and
+// kMissed when nothing is there. Writes every pixel as a miss, but for the surface id of the
+// pixels a face decides. Counts in `undecided` the pixels that need an exact test.
+[[gnu::always_inline]] inline void classifyPixelsBody(DepthBuffer& buffer, std::int32_t everywhere,
+                                                      const std::int32_t* face_body,
+                                                      std::size_t count, sensors::HitImage& hits,
+                                                      std::int32_t& undecided_out) {
+  const float* __restrict inverse_z = buffer.inverse_z.data();
+  const float* __restrict band = buffer.band.data();
+  const float* __restrict rival = buffer.rival.data();
+  const float* __restrict second_rival = buffer.second_rival.data();
+  const std::int32_t* __restrict face = buffer.face.data();
+  std::int32_t* __restrict decided = buffer.decided.data();
+  float* __restrict distance = hits.distance_m.data();
+  float* __restrict normal_x = hits.normal_x.data();
+  float* __restrict normal_y = hits.normal_y.data();
+  float* __restrict normal_z = hits.normal_z.data();
+  std::int32_t* __restrict surface = hits.surface_id.data();
+  std::int32_t undecided = 0;
+#pragma omp simd reduction(+ : undecided)
+  for (std::size_t i = 0; i < count; ++i) {
+    const float reach = inverse_z[i] - band[i];
+    const bool one_rival = (rival[i] > 0.0f) & (rival[i] >= reach);
+    const bool two_rivals = (second_rival[i] > 0.0f) & (second_rival[i] >= reach);
+    const std::int32_t by_rivals = two_rivals ? kScanEveryBox : kTestTwoBoxes;
+    const std::int32_t code = everywhere != 0 ? everywhere : (one_rival ? by_rivals : face[i]);
+    decided[i] = code;
+    undecided += code < kMissed ? 1 : 0;
+    distance[i] = sensors::HitImage::kMissDistance;
+    normal_x[i] = 0.0f;
+    normal_y[i] = 0.0f;
+    normal_z[i] = 0.0f;
+    surface[i] = code >= 0 ? face_body[code >= 0 ? code : 0] : -1;
+  }
+  undecided_out = undecided;
+}
+CORRIDOR_VECTOR_KERNEL(classifyPixels,
+                       (DepthBuffer & buffer, std::int32_t everywhere,
+                        const std::int32_t* face_body, std::size_t count, sensors::HitImage& hits,
+                        std::int32_t& undecided_out),
+                       (buffer, everywhere, face_body, count, hits, undecided_out))
 
 }  // namespace
 
@@ -162,19 +217,24 @@ struct RasterRayCaster::Impl {
 
   void drawFaces(int row_begin, int row_end, DepthBuffer& buffer) const {
     const int w = camera.width;
-    float row_terms[4];
+    SpanInputs span;
     for (std::size_t f = 0; f < faces.size(); ++f) {
       const RasterFace& face = faces[f];
       const int first_row = std::max(face.row_first, row_begin);
       const int last_row = std::min(face.row_last, row_end - 1);
+      std::copy(face.a, face.a + 4, span.a);
+      span.p = face.p;
+      span.band = face.depth_band;
+      span.face = static_cast<std::int32_t>(f);
+      span.box = face.box;
       for (int v = first_row; v <= last_row; ++v) {
         const float y = camera.ray_y[v];
-        for (int k = 0; k < 4; ++k) row_terms[k] = face.b[k] * y + face.c[k];
+        for (int k = 0; k < 4; ++k) span.row_term[k] = face.b[k] * y + face.c[k];
+        span.row_depth = face.q * y + face.s;
         int first = 0, last = -1;
-        if (!rowSpan(face, camera, row_terms, first, last)) continue;
-        const auto at = static_cast<std::size_t>(v - row_begin) * w;
-        drawSpan(face, static_cast<std::int32_t>(f), row_terms, face.q * y + face.s, camera.ray_x,
-                 first, last, buffer, at);
+        if (!rowSpan(face, camera, span.row_term, first, last)) continue;
+        drawSpan(span, camera.ray_x, first, last, buffer,
+                 static_cast<std::size_t>(v - row_begin) * w);
       }
     }
   }
@@ -187,7 +247,7 @@ struct RasterRayCaster::Impl {
     nearest.distance = std::numeric_limits<double>::infinity();
     for (const int b : {std::min(first, second), std::max(first, second)}) {
       geometry::ExactBoxHit hit;
-      if (b >= 0 && (b != best) &&
+      if (b >= 0 && b != best &&
           geometry::rayMeetsBox(boxes.boxes[static_cast<std::size_t>(b)], origin, direction, hit) &&
           hit.distance < nearest.distance) {
         nearest = hit;
@@ -204,27 +264,17 @@ struct RasterRayCaster::Impl {
   void resolve(const sensors::RayDirections& rays, DepthBuffer& buffer, sensors::HitImage& hits,
                RasterFrameStats& stats) const {
     const std::size_t count = rays.size();
-    std::vector<std::int32_t>& decided = buffer.decided;
-    decided.resize(count);
-    for (std::size_t i = 0; i < count; ++i) {
-      const float reach = buffer.inverse_z[i] - buffer.band[i];
-      const bool one_rival = (buffer.rival[i] > 0.0f) & (buffer.rival[i] >= reach);
-      const bool two_rivals = (buffer.second_rival[i] > 0.0f) & (buffer.second_rival[i] >= reach);
-      decided[i] = exact_everywhere ? kScanEveryBox
-                   : two_rivals     ? kScanEveryBox
-                   : one_rival      ? kTestTwoBoxes
-                                    : buffer.face[i];
-      const bool by_face = decided[i] >= 0;
-      hits.distance_m[i] = sensors::HitImage::kMissDistance;
-      hits.normal_x[i] = hits.normal_y[i] = hits.normal_z[i] = 0.0f;
-      hits.surface_id[i] = by_face ? face_body[static_cast<std::size_t>(decided[i])] : -1;
-    }
+    buffer.decided.resize(count);
+    const std::int32_t everywhere = exact_everywhere ? kScanEveryBox : 0;
+    std::int32_t undecided = 0;
+    classifyPixels(buffer, everywhere, face_body.data(), count, hits, undecided);
+    const std::vector<std::int32_t>& decided = buffer.decided;
     geometry::entriesThroughFaces(face_entries.data(), decided.data(), rays.x.data(), rays.y.data(),
                                   rays.z.data(), count, hits.distance_m.data(),
                                   hits.normal_x.data(), hits.normal_y.data(), hits.normal_z.data());
     const Eigen::Vector3d origin = camera.origin.cast<double>();
     for (std::size_t i = 0; i < count; ++i) {
-      if (decided[i] >= kMissed) continue;
+      if (decided[i] >= kMissed) continue;  // decided by its face, or nothing there
       const Eigen::Vector3d direction(rays.x[i], rays.y[i], rays.z[i]);
       geometry::ExactBoxHit hit;
       int box = -1;
