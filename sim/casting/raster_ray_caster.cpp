@@ -143,7 +143,8 @@ CORRIDOR_VECTOR_KERNEL(drawSpan,
 // pixels a face decides. Counts in `undecided` the pixels that need an exact test.
 [[gnu::always_inline]] inline void classifyPixelsBody(DepthBuffer& buffer, std::int32_t everywhere,
                                                       const std::int32_t* face_body,
-                                                      std::size_t count, sensors::HitImage& hits,
+                                                      std::uint32_t face_count, std::size_t count,
+                                                      sensors::HitImage& hits,
                                                       std::int32_t& undecided_out) {
   const float* __restrict inverse_z = buffer.inverse_z.data();
   const float* __restrict band = buffer.band.data();
@@ -170,15 +171,17 @@ CORRIDOR_VECTOR_KERNEL(drawSpan,
     normal_x[i] = 0.0f;
     normal_y[i] = 0.0f;
     normal_z[i] = 0.0f;
-    surface[i] = code >= 0 ? face_body[code >= 0 ? code : 0] : -1;
+    // A code below 0 wraps to a large unsigned value, so one min sends it to face_body's trailing
+    // -1 (a select in the index would keep the gather from vectorising).
+    surface[i] = face_body[std::min(static_cast<std::uint32_t>(code), face_count)];
   }
   undecided_out = undecided;
 }
 CORRIDOR_VECTOR_KERNEL(classifyPixels,
                        (DepthBuffer & buffer, std::int32_t everywhere,
-                        const std::int32_t* face_body, std::size_t count, sensors::HitImage& hits,
-                        std::int32_t& undecided_out),
-                       (buffer, everywhere, face_body, count, hits, undecided_out))
+                        const std::int32_t* face_body, std::uint32_t face_count, std::size_t count,
+                        sensors::HitImage& hits, std::int32_t& undecided_out),
+                       (buffer, everywhere, face_body, face_count, count, hits, undecided_out))
 
 }  // namespace
 
@@ -190,9 +193,9 @@ struct RasterRayCaster::Impl {
   sensors::PinholeCamera camera;
   std::vector<RasterFace> faces;
   std::vector<geometry::BoxFaceEntry> face_entries;  // by face
-  std::vector<std::int32_t> face_body;               // by face: its box's body id
-  std::vector<Eigen::Vector3d> origin_in_box;        // by box
-  bool exact_everywhere = false;  // the camera is too close to a box to rasterise
+  std::vector<std::int32_t> face_body;         // by face: its box's body id; then -1 for no face
+  std::vector<Eigen::Vector3d> origin_in_box;  // by box
+  bool exact_everywhere = false;               // the camera is too close to a box to rasterise
   std::atomic<std::int64_t> pixels{0};
   std::atomic<std::int64_t> pair_tests{0};
   std::atomic<std::int64_t> exact_scans{0};
@@ -267,7 +270,8 @@ struct RasterRayCaster::Impl {
     buffer.decided.resize(count);
     const std::int32_t everywhere = exact_everywhere ? kScanEveryBox : 0;
     std::int32_t undecided = 0;
-    classifyPixels(buffer, everywhere, face_body.data(), count, hits, undecided);
+    classifyPixels(buffer, everywhere, face_body.data(), static_cast<std::uint32_t>(faces.size()),
+                   count, hits, undecided);
     const std::vector<std::int32_t>& decided = buffer.decided;
     geometry::entriesThroughFaces(face_entries.data(), decided.data(), rays.x.data(), rays.y.data(),
                                   rays.z.data(), count, hits.distance_m.data(),
@@ -331,6 +335,7 @@ void RasterRayCaster::prepareCamera(const sensors::PinholeCamera& camera) {
     impl.face_entries.push_back(geometry::boxFaceEntry(boxes[b], impl.origin_in_box[b], face.axis));
     impl.face_body.push_back(boxes[b].body_id);
   }
+  impl.face_body.push_back(-1);
   impl.pixels = 0;
   impl.pair_tests = 0;
   impl.exact_scans = 0;
