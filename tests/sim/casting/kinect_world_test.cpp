@@ -14,6 +14,7 @@
 #include "sim/casting/bullet_ray_caster.h"
 #include "sim/casting/embree_ray_caster.h"
 #include "sim/casting/kinect_environment.h"
+#include "sim/casting/raster_ray_caster.h"
 #include "sim/physics/pioneer.h"
 #include "sim/physics/world.h"
 #include "sim/spec/robot_spec.h"
@@ -294,26 +295,31 @@ TEST_F(KinectWorldTest, CasterCallsAreTheSameWhateverTheThreadCount) {
 }
 
 TEST_F(KinectWorldTest, FrameIsBitIdenticalWhateverTheThreadCount) {
-  casting::EmbreeRayCaster caster(world_);
+  casting::EmbreeRayCaster embree(world_);
+  casting::RasterRayCaster raster(world_);
   nav::DepthFrame reference;
-  const sensors::KinectFrameStats a = captureInDirectSun(caster, 1, reference);
+  const sensors::KinectFrameStats a = captureInDirectSun(embree, 1, reference);
   EXPECT_GT(a.valid, a.pixels / 3);
   EXPECT_GT(a.sunlit, 0);
   // Bands of uneven sizes (7 threads: 8 or 9 strips each), and at 64 threads one 8-row strip a
-  // band (the image has 60), so that many rows lie near a band boundary and read a halo.
-  for (const int threads : {2, 3, 7, 64}) {
-    SCOPED_TRACE(threads);
-    nav::DepthFrame frame;
-    const sensors::KinectFrameStats b = captureInDirectSun(caster, threads, frame);
-    ASSERT_EQ(reference.depth_m.size(), frame.depth_m.size());
-    EXPECT_EQ(0, std::memcmp(reference.depth_m.data(), frame.depth_m.data(),
-                             frame.depth_m.size() * sizeof(float)));
-    EXPECT_EQ(a.valid, b.valid);
-    EXPECT_EQ(a.no_surface, b.no_surface);
-    EXPECT_EQ(a.projector_shadow, b.projector_shadow);
-    EXPECT_EQ(a.dropped, b.dropped);
-    EXPECT_EQ(a.out_of_range, b.out_of_range);
-    EXPECT_EQ(a.sunlit, b.sunlit);
+  // band (the image has 60), so that many rows lie near a band boundary and read a halo. The
+  // z-buffer's frames are the Embree caster's here (no pixel of this view is one Embree misses).
+  for (sensors::RayCaster* caster :
+       {static_cast<sensors::RayCaster*>(&embree), static_cast<sensors::RayCaster*>(&raster)}) {
+    for (const int threads : {1, 2, 3, 7, 64}) {
+      SCOPED_TRACE(threads);
+      nav::DepthFrame frame;
+      const sensors::KinectFrameStats b = captureInDirectSun(*caster, threads, frame);
+      ASSERT_EQ(reference.depth_m.size(), frame.depth_m.size());
+      EXPECT_EQ(0, std::memcmp(reference.depth_m.data(), frame.depth_m.data(),
+                               frame.depth_m.size() * sizeof(float)));
+      EXPECT_EQ(a.valid, b.valid);
+      EXPECT_EQ(a.no_surface, b.no_surface);
+      EXPECT_EQ(a.projector_shadow, b.projector_shadow);
+      EXPECT_EQ(a.dropped, b.dropped);
+      EXPECT_EQ(a.out_of_range, b.out_of_range);
+      EXPECT_EQ(a.sunlit, b.sunlit);
+    }
   }
 }
 

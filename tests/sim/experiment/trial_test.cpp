@@ -12,6 +12,7 @@
 #include "sim/experiment/study_merge.h"
 #include "sim/experiment/trial.h"
 #include "sim/experiment/trial_record_json.h"
+#include "sim/spec/lighting_spec.h"
 #include "sim/spec/spec_error.h"
 
 namespace corridor::sim {
@@ -196,6 +197,17 @@ TEST(Trial, SameSeedSameRecordOtherSeedOtherStart) {
                     jc = experiment::toJsonLine(c.run());
   EXPECT_EQ(ja, jb);
   EXPECT_NE(ja, jc);
+}
+
+TEST(Trial, TheKinectsThreadCountLeavesTheRecordAlone) {
+  // The z-buffer draws each thread's rows on their own: a trial in direct sun (segments through
+  // Embree too) with its frames over 1 and 3 threads gives the same record.
+  spec::ScenarioSpec s = shortScenario(1.5);
+  s.lighting = spec::loadLighting(kScenarios + "lighting/direct_sunlight.yaml", s.world);
+  s.kinect.threads = 1;
+  const std::string one = experiment::toJsonLine(experiment::Trial(s, 5).run());
+  s.kinect.threads = 3;
+  EXPECT_EQ(one, experiment::toJsonLine(experiment::Trial(s, 5).run()));
 }
 
 TEST(Study, TrialSeedsAreFixedByStudySeedConditionAndIndex) {
