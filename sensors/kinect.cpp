@@ -161,10 +161,9 @@ struct Kinect::Impl {
 
   // Per-frame working state, reused from frame to frame.
   Eigen::Isometry3d T_world_camera_ = Eigen::Isometry3d::Identity();
-  // The unnormalised ray of pixel (u, v) is (camera_ray_x_[u], camera_ray_y_[v], 1): rays are
+  // The unnormalised ray of pixel (u, v) is (camera_rays_.x[u], camera_rays_.y[v], 1): rays are
   // made per strip from these, which is cheaper than reading a whole image of them back.
-  std::vector<float> camera_ray_x_;
-  std::vector<float> camera_ray_y_;
+  CameraRayTables camera_rays_;
   PinholeCamera camera_;  // the frame's camera for the caster: the rays above, posed
   // The ground truth, whole images, while recordGroundTruth is on.
   bool record_ground_truth_ = false;
@@ -213,22 +212,8 @@ Kinect::Impl::Impl(const KinectParams& params, const nav::CameraMount& mount, st
       random_(deriveStreamKey(seed, "kinect")) {
   params_.validate();
   mount_.validate();
-  camera_ray_x_.resize(static_cast<std::size_t>(intrinsics_.width));
-  camera_ray_y_.resize(static_cast<std::size_t>(intrinsics_.height));
-  for (int u = 0; u < intrinsics_.width; ++u) {
-    camera_ray_x_[u] = static_cast<float>((u - intrinsics_.cx_px) / intrinsics_.fx_px);
-  }
-  for (int v = 0; v < intrinsics_.height; ++v) {
-    camera_ray_y_[v] = static_cast<float>((v - intrinsics_.cy_px) / intrinsics_.fy_px);
-  }
-  camera_.ray_x = camera_ray_x_.data();
-  camera_.ray_y = camera_ray_y_.data();
-  camera_.width = intrinsics_.width;
-  camera_.height = intrinsics_.height;
-  camera_.fx_px = intrinsics_.fx_px;
-  camera_.fy_px = intrinsics_.fy_px;
-  camera_.cx_px = intrinsics_.cx_px;
-  camera_.cy_px = intrinsics_.cy_px;
+  camera_rays_ = cameraRayTables(intrinsics_);
+  camera_ = pinholeCamera(intrinsics_, camera_rays_);
   scratch_.resize(static_cast<std::size_t>(params_.threads));
   const double grazing_start = params_.grazing_start_deg * kDegToRad;
   angle_lateral_sigma_px_.resize(kAngleTableSize);
@@ -411,7 +396,7 @@ void Kinect::Impl::castAndDescribeRows(RayCaster& caster, int row_begin, int row
   scratch.camera_z.resize(count);
   scratch.world_rays.resize(count);
   scratch.hits.resize(count);
-  worldRaysForRows(camera_ray_x_.data(), camera_ray_y_.data(), w, row_begin, row_end,
+  worldRaysForRows(camera_rays_.x.data(), camera_rays_.y.data(), w, row_begin, row_end,
                    camera_.world_from_camera, scratch.camera_z.data(), scratch.world_rays);
   caster.castCameraRows(camera_, row_begin, row_end, scratch.world_rays, scratch.hits);
   // Inputs are the strip's, outputs the ring's from the strip's first pixel on.
@@ -622,7 +607,7 @@ void Kinect::Impl::prepareSourceTermsForRows(int row_begin, int row_end,
 }
 
 Eigen::Vector3f Kinect::Impl::cameraRay(int u, int v) const {
-  return unitCameraRay(camera_ray_x_[u], camera_ray_y_[v]);
+  return unitCameraRay(camera_rays_.x[u], camera_rays_.y[v]);
 }
 
 void Kinect::Impl::applyFaultsToRows(std::uint64_t frame_index, int row_begin, int row_end,

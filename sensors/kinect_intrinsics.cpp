@@ -15,4 +15,26 @@ nav::CameraIntrinsics kinectIntrinsics(KinectResolution resolution) {
   return k;
 }
 
+CameraRayTables cameraRayTables(const nav::CameraIntrinsics& k) {
+  CameraRayTables tables;
+  tables.x.resize(static_cast<std::size_t>(k.width));
+  tables.y.resize(static_cast<std::size_t>(k.height));
+  for (int u = 0; u < k.width; ++u) tables.x[u] = static_cast<float>((u - k.cx_px) / k.fx_px);
+  for (int v = 0; v < k.height; ++v) tables.y[v] = static_cast<float>((v - k.cy_px) / k.fy_px);
+  return tables;
+}
+
+PinholeCamera pinholeCamera(const nav::CameraIntrinsics& k, const CameraRayTables& tables) {
+  PinholeCamera camera;
+  camera.ray_x = tables.x.data();
+  camera.ray_y = tables.y.data();
+  camera.width = k.width;
+  camera.height = k.height;
+  camera.fx_px = k.fx_px;
+  camera.fy_px = k.fy_px;
+  camera.cx_px = k.cx_px;
+  camera.cy_px = k.cy_px;
+  return camera;
+}
+
 }  // namespace corridor::sensors

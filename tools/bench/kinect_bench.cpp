@@ -80,21 +80,11 @@ void BM_PrimaryVisibility(benchmark::State& state, Caster which,
   const auto robot = sim::spec::loadRobotSpec(kSourceDir + "/worlds/robots/pioneer2at.yaml");
   const std::unique_ptr<sensors::RayCaster> caster = makeCaster(which, world);
   const nav::CameraIntrinsics k = sensors::kinectIntrinsics(resolution);
-  std::vector<float> ray_x, ray_y;
-  for (int u = 0; u < k.width; ++u) ray_x.push_back(static_cast<float>((u - k.cx_px) / k.fx_px));
-  for (int v = 0; v < k.height; ++v) ray_y.push_back(static_cast<float>((v - k.cy_px) / k.fy_px));
+  const sensors::CameraRayTables tables = sensors::cameraRayTables(k);
   const Eigen::Isometry3d T_world_camera = benchPose() * robot.kinect.T_base_camera();
-  sensors::PinholeCamera camera;
+  sensors::PinholeCamera camera = sensors::pinholeCamera(k, tables);
   camera.origin = T_world_camera.translation().cast<float>();
   camera.world_from_camera = T_world_camera.linear().cast<float>();
-  camera.ray_x = ray_x.data();
-  camera.ray_y = ray_y.data();
-  camera.width = k.width;
-  camera.height = k.height;
-  camera.fx_px = k.fx_px;
-  camera.fy_px = k.fy_px;
-  camera.cx_px = k.cx_px;
-  camera.cy_px = k.cy_px;
   constexpr int kStripRows = 8;
   std::vector<sensors::RayDirections> strips;
   for (int first = 0; first < k.height; first += kStripRows) {
@@ -104,7 +94,7 @@ void BM_PrimaryVisibility(benchmark::State& state, Caster which,
     for (int v = first; v < first + kStripRows && v < k.height; ++v) {
       for (int u = 0; u < k.width; ++u, ++i) {
         const Eigen::Vector3f d =
-            camera.world_from_camera * Eigen::Vector3f(ray_x[u], ray_y[v], 1.0f).normalized();
+            camera.world_from_camera * Eigen::Vector3f(tables.x[u], tables.y[v], 1.0f).normalized();
         rays.x[i] = d.x();
         rays.y[i] = d.y();
         rays.z[i] = d.z();

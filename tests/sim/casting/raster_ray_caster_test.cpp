@@ -131,6 +131,21 @@ ViewCheck expectExact(const physics::World& world, casting::RasterRayCaster& ras
   return check;
 }
 
+// A world with both casters, synced.
+struct Casters {
+  explicit Casters(const std::string& path)
+      : world(spec::loadWorldSpec(kSource + path)), raster(world), embree(world) {
+    raster.sync();
+    embree.sync();
+  }
+  ViewCheck check(const TestCamera& view, int strip_rows, const std::string& what) {
+    return expectExact(world, raster, embree, view, strip_rows, what);
+  }
+  const physics::World world;
+  casting::RasterRayCaster raster;
+  casting::EmbreeRayCaster embree;
+};
+
 TEST(RasterRayCaster, EveryPixelIsExactFromManyPosesInEveryShippedWorld) {
   std::mt19937 random(17);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -139,12 +154,8 @@ TEST(RasterRayCaster, EveryPixelIsExactFromManyPosesInEveryShippedWorld) {
        {"/worlds/paper_corridor.yaml", "/worlds/narrow_doors_corridor.yaml",
         "/worlds/wide_pillars_corridor.yaml", "/worlds/paper_corridor_right_windows.yaml",
         "/tests/data/slurm/short_corridor.yaml"}) {
-    const physics::World world(spec::loadWorldSpec(kSource + path));
-    const double length = world.spec().corridor.length_m;
-    casting::RasterRayCaster raster(world);
-    casting::EmbreeRayCaster embree(world);
-    raster.sync();
-    embree.sync();
+    Casters casters(path);
+    const double length = casters.world.spec().corridor.length_m;
     for (int k = 0; k < 12; ++k) {
       // Anywhere in the corridor at any height a camera could be, looking every way; every
       // third pose at VGA, the rest at QVGA.
@@ -154,8 +165,7 @@ TEST(RasterRayCaster, EveryPixelIsExactFromManyPosesInEveryShippedWorld) {
       const bool vga = k % 3 == 0;
       const TestCamera view(origin, 6.3 * unit(random), -0.3 + 0.9 * unit(random), vga ? 640 : 320,
                             vga ? 480 : 240);
-      const ViewCheck check =
-          expectExact(world, raster, embree, view, 8, path + " pose " + std::to_string(k));
+      const ViewCheck check = casters.check(view, 8, path + " pose " + std::to_string(k));
       embree_differences += check.embree_differences;
       // A camera inside or against a box takes the exact test everywhere (tested below).
       const casting::RasterFrameStats& stats = check.raster;
@@ -204,30 +214,20 @@ TEST(RasterRayCaster, APushedBoxIsExactWhereverItWent) {
 
 TEST(RasterRayCaster, StripsOfAnyHeightGiveTheSameBits) {
   // Bands of other thread counts cut the image into other strips: no pixel may notice.
-  const physics::World world(spec::loadWorldSpec(kSource + "/worlds/wide_pillars_corridor.yaml"));
-  casting::RasterRayCaster raster(world);
-  casting::EmbreeRayCaster embree(world);
-  raster.sync();
-  embree.sync();
+  Casters casters("/worlds/wide_pillars_corridor.yaml");
   const TestCamera view(Eigen::Vector3f(4.0f, -0.4f, 0.39f), 0.2, 0.21, 640, 480);
-  for (const int rows : {1, 5, 8, 480}) {
-    expectExact(world, raster, embree, view, rows, "strips of " + std::to_string(rows));
-  }
+  for (const int rows : {1, 5, 8, 480})
+    casters.check(view, rows, "strips of " + std::to_string(rows));
 }
 
 TEST(RasterRayCaster, ACameraAgainstABoxIsExactToo) {
   // Within 2 mm of a wall the faces' bounds cannot be trusted: every pixel takes the exact test.
-  const physics::World world(spec::loadWorldSpec(kSource + "/worlds/paper_corridor.yaml"));
-  casting::RasterRayCaster raster(world);
-  casting::EmbreeRayCaster embree(world);
-  raster.sync();
-  embree.sync();
-  const double wall_y = -0.5 * world.spec().corridor.width_m;
+  Casters casters("/worlds/paper_corridor.yaml");
+  const double wall_y = -0.5 * casters.world.spec().corridor.width_m;
   for (const double gap : {1e-3, 0.0, -0.01}) {  // just off the wall, on it, inside it
     const TestCamera view(Eigen::Vector3f(5.0f, static_cast<float>(wall_y + gap), 1.2f), -1.2, 0.0,
                           160, 120);
-    const ViewCheck check =
-        expectExact(world, raster, embree, view, 8, "gap " + std::to_string(gap));
+    const ViewCheck check = casters.check(view, 8, "gap " + std::to_string(gap));
     EXPECT_EQ(check.raster.exact_scans, static_cast<std::int64_t>(view.rays.size()));
   }
 }
