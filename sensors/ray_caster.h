@@ -60,9 +60,10 @@ class RayCaster {
   virtual void prepareCamera(const PinholeCamera& camera) { (void)camera; }
 
   /// Casts rows [row_begin, row_end) of the prepared `camera`, whose unit world rays are
-  /// `world_rays` (row-major, the rows' pixels only), into `hits` (already sized): the same
-  /// answers castRows gives for those rays. The default calls castRows. Safe to call concurrently
-  /// with distinct outputs once prepareCamera has returned.
+  /// `world_rays` (row-major, the rows' pixels only), into `hits` (already sized), each pixel's
+  /// first hit as castRows defines it. The default calls castRows; a caster that draws the camera
+  /// instead may be exact where its castRows is not. Safe to call concurrently with distinct
+  /// outputs once prepareCamera has returned.
   virtual void castCameraRows(const PinholeCamera& camera, int row_begin, int row_end,
                               const RayDirections& world_rays, HitImage& hits) {
     (void)row_begin;

@@ -8,10 +8,10 @@
 
 namespace corridor::sim::casting {
 
-/// The default ray caster: Embree 3 over triangle meshes of the world's solids. The static scene
-/// is one mesh; each box with a mass is its own mesh, moved to its Bullet pose on sync(). Primary
-/// rays go in 16-ray packets over 4x4 pixel tiles. The robot is not in the scene: it does not see
-/// itself.
+/// Embree 3 over triangle meshes of the world's solids: the z-buffer's caster of segments, and a
+/// reference for its pixels. The static scene is one mesh; each box with a mass is its own mesh,
+/// moved to its Bullet pose on sync(). Primary rays go in 16-ray packets over 4x4 pixel tiles.
+/// The robot is not in the scene: it does not see itself.
 class EmbreeRayCaster final : public sensors::RayCaster {
  public:
   /// Builds the scene from `world`'s solids; the world must outlive the caster.

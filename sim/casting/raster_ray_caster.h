@@ -21,13 +21,14 @@ struct RasterFrameStats {
 };
 
 /// The product's caster: the camera's pixels by a z-buffer, everything else by Embree. The front
-/// faces of the world's boxes are drawn into the pinhole camera with scalar, FMA-free arithmetic
-/// (edge functions of the rays themselves, 1/z interpolated per pixel); the face that wins a pixel
-/// gives its exact hit through sim/geometry/exact_box, and a pixel the z-buffer cannot decide for
-/// certain is decided by the exact test against the boxes that might be nearest. Every pixel's
-/// answer is therefore the nearest exact hit over all boxes (the lower box on a tie), bit for bit
-/// what the Embree caster returns, on every CPU. Segments (sun and shadow rays) and castRows go to
-/// an Embree caster it owns.
+/// faces of the world's boxes are drawn into the pinhole camera with FMA-free float arithmetic
+/// (edge functions of the rays themselves, 1/z per pixel); the face that wins a pixel gives its
+/// exact hit through sim/geometry/exact_box, and a pixel the z-buffer cannot decide for certain is
+/// decided by the exact test against the boxes that might be nearest. Every pixel's answer is
+/// therefore the nearest exact hit over all boxes (the lower box on a tie), bit for bit, on every
+/// CPU: what the Embree caster returns too, except where Embree's triangle test, which is not
+/// watertight, misses a box. Segments (sun and shadow rays) and castRows (rays of no camera) go
+/// to an Embree caster it owns.
 class RasterRayCaster final : public sensors::RayCaster {
  public:
   /// Builds the boxes and the Embree scene from `world`'s solids; the world must outlive the
