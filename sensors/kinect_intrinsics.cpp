@@ -28,12 +28,7 @@ PinholeCamera pinholeCamera(const nav::CameraIntrinsics& k, const CameraRayTable
   PinholeCamera camera;
   camera.ray_x = tables.x.data();
   camera.ray_y = tables.y.data();
-  camera.width = k.width;
-  camera.height = k.height;
-  camera.fx_px = k.fx_px;
-  camera.fy_px = k.fy_px;
-  camera.cx_px = k.cx_px;
-  camera.cy_px = k.cy_px;
+  camera.intrinsics = k;
   return camera;
 }
 

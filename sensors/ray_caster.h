@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "nav/depth_frame.h"
 #include "sensors/hit_image.h"
 #include "sensors/ray_directions.h"
 
@@ -23,17 +24,12 @@ struct PinholeCamera {
   Eigen::Vector3f origin = Eigen::Vector3f::Zero();
   /// The optical frame's axes (x right, y down, z forward) in the world frame.
   Eigen::Matrix3f world_from_camera = Eigen::Matrix3f::Identity();
-  /// Per column: the unnormalised ray's x, (u - cx) / fx; `width` entries.
+  /// Per column: the unnormalised ray's x, (u - cx) / fx; `intrinsics.width` entries.
   const float* ray_x = nullptr;
-  /// Per row: the unnormalised ray's y, (v - cy) / fy; `height` entries.
+  /// Per row: the unnormalised ray's y, (v - cy) / fy; `intrinsics.height` entries.
   const float* ray_y = nullptr;
-  int width = 0;
-  int height = 0;
   /// The intrinsics the rays were made from (pixel centres at integer u and v).
-  double fx_px = 1.0;
-  double fy_px = 1.0;
-  double cx_px = 0.0;
-  double cy_px = 0.0;
+  nav::CameraIntrinsics intrinsics;
 };
 
 /// Casts rays into a static-plus-boxes scene. Implementations live in sim/ (they know the world);
@@ -68,7 +64,7 @@ class RayCaster {
                               const RayDirections& world_rays, HitImage& hits) {
     (void)row_begin;
     (void)row_end;
-    castRows(camera.origin, world_rays, camera.width, hits);
+    castRows(camera.origin, world_rays, camera.intrinsics.width, hits);
   }
 
   /// For each segment, writes 1 when any surface lies strictly between its ends, else 0

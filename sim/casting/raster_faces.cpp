@@ -62,8 +62,8 @@ bool setPixelBounds(const Corners& p, const sensors::PinholeCamera& camera, Rast
   double u_min = std::numeric_limits<double>::infinity(), u_max = -u_min;
   double v_min = u_min, v_max = u_max;
   auto extend = [&](const Eigen::Vector3d& q) {
-    const double u = camera.fx_px * q.x() / q.z() + camera.cx_px;
-    const double v = camera.fy_px * q.y() / q.z() + camera.cy_px;
+    const double u = camera.intrinsics.fx_px * q.x() / q.z() + camera.intrinsics.cx_px;
+    const double v = camera.intrinsics.fy_px * q.y() / q.z() + camera.intrinsics.cy_px;
     u_min = std::min(u_min, u);
     u_max = std::max(u_max, u);
     v_min = std::min(v_min, v);
@@ -82,12 +82,14 @@ bool setPixelBounds(const Corners& p, const sensors::PinholeCamera& camera, Rast
   auto clampTo = [](double x, int last) {
     return static_cast<int>(std::clamp(x, -1.0, static_cast<double>(last) + 1.0));
   };
-  face.col_first = std::max(clampTo(std::floor(u_min) - 1.0, camera.width - 1), 0);
-  face.col_last = std::min(clampTo(std::ceil(u_max) + 1.0, camera.width - 1), camera.width - 1);
-  face.row_first = std::max(clampTo(std::floor(v_min) - 1.0, camera.height - 1), 0);
-  face.row_last = std::min(clampTo(std::ceil(v_max) + 1.0, camera.height - 1), camera.height - 1);
+  face.col_first = std::max(clampTo(std::floor(u_min) - 1.0, camera.intrinsics.width - 1), 0);
+  face.col_last = std::min(clampTo(std::ceil(u_max) + 1.0, camera.intrinsics.width - 1),
+                           camera.intrinsics.width - 1);
+  face.row_first = std::max(clampTo(std::floor(v_min) - 1.0, camera.intrinsics.height - 1), 0);
+  face.row_last = std::min(clampTo(std::ceil(v_max) + 1.0, camera.intrinsics.height - 1),
+                           camera.intrinsics.height - 1);
   return face.col_first <= face.col_last && face.row_first <= face.row_last && u_max >= -1.0 &&
-         u_min <= camera.width && v_max >= -1.0 && v_min <= camera.height;
+         u_min <= camera.intrinsics.width && v_max >= -1.0 && v_min <= camera.intrinsics.height;
 }
 
 }  // namespace

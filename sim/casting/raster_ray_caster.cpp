@@ -62,7 +62,8 @@ bool rowSpan(const RasterFace& face, const sensors::PinholeCamera& camera, const
       if (!(row_terms[k] > -kEdgeBand)) return false;
       continue;
     }
-    const double u = camera.fx_px * ((-kEdgeBand - row_terms[k]) / a) + camera.cx_px;
+    const double u =
+        camera.intrinsics.fx_px * ((-kEdgeBand - row_terms[k]) / a) + camera.intrinsics.cx_px;
     if (a > 0.0) {
       lo = std::max(lo, std::floor(u) - 1.0);
     } else {
@@ -219,7 +220,7 @@ struct RasterRayCaster::Impl {
   }
 
   void drawFaces(int row_begin, int row_end, DepthBuffer& buffer) const {
-    const int w = camera.width;
+    const int w = camera.intrinsics.width;
     SpanInputs span;
     for (std::size_t f = 0; f < faces.size(); ++f) {
       const RasterFace& face = faces[f];
@@ -347,7 +348,8 @@ void RasterRayCaster::castCameraRows(const sensors::PinholeCamera& camera, int r
   const Impl& impl = *impl_;
   if (camera.origin != impl.camera.origin ||
       camera.world_from_camera != impl.camera.world_from_camera ||
-      camera.width != impl.camera.width || camera.height != impl.camera.height) {
+      camera.intrinsics.width != impl.camera.intrinsics.width ||
+      camera.intrinsics.height != impl.camera.intrinsics.height) {
     throw std::logic_error("RasterRayCaster: castCameraRows for a camera that was not prepared");
   }
   DepthBuffer& buffer = t_buffer;

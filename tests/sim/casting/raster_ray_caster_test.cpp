@@ -52,24 +52,24 @@ struct TestCamera {
     camera.world_from_camera = optical.cast<float>();
     camera.ray_x = ray_x.data();
     camera.ray_y = ray_y.data();
-    camera.width = width;
-    camera.height = height;
-    camera.fx_px = camera.fy_px = f;
-    camera.cx_px = cx;
-    camera.cy_px = cy;
+    camera.intrinsics.width = width;
+    camera.intrinsics.height = height;
+    camera.intrinsics.fx_px = camera.intrinsics.fy_px = f;
+    camera.intrinsics.cx_px = cx;
+    camera.intrinsics.cy_px = cy;
     rays = raysOfRows(0, height);
   }
 
   [[nodiscard]] sensors::RayDirections raysOfRows(int first, int end) const {
     const Eigen::Matrix3f& r = camera.world_from_camera;
     sensors::RayDirections out;
-    out.resize(static_cast<std::size_t>(end - first) * camera.width);
+    out.resize(static_cast<std::size_t>(end - first) * camera.intrinsics.width);
     for (int v = first; v < end; ++v) {
-      for (int u = 0; u < camera.width; ++u) {
+      for (int u = 0; u < camera.intrinsics.width; ++u) {
         const float x = ray_x[u], y = ray_y[v];
         const float norm = std::sqrt(x * x + y * y + 1.0f);
         const float cx = x / norm, cy = y / norm, cz = 1.0f / norm;
-        const auto i = static_cast<std::size_t>(v - first) * camera.width + u;
+        const auto i = static_cast<std::size_t>(v - first) * camera.intrinsics.width + u;
         out.x[i] = r(0, 0) * cx + (r(0, 1) * cy + r(0, 2) * cz);
         out.y[i] = r(1, 0) * cx + (r(1, 1) * cy + r(1, 2) * cz);
         out.z[i] = r(2, 0) * cx + (r(2, 1) * cy + r(2, 2) * cz);
@@ -101,10 +101,10 @@ ViewCheck expectExact(const physics::World& world, casting::RasterRayCaster& ras
   const sensors::HitImage expected =
       testing::exactHitImage(testing::worldBoxes(world), view.camera.origin, view.rays);
   raster.prepareCamera(view.camera);
-  const int w = view.camera.width;
+  const int w = view.camera.intrinsics.width;
   int mismatches = 0;
-  for (int first = 0; first < view.camera.height; first += strip_rows) {
-    const int end = std::min(first + strip_rows, view.camera.height);
+  for (int first = 0; first < view.camera.intrinsics.height; first += strip_rows) {
+    const int end = std::min(first + strip_rows, view.camera.intrinsics.height);
     const sensors::RayDirections rays = view.raysOfRows(first, end);
     sensors::HitImage got;
     got.resize(rays.size());
