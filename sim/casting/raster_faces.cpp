@@ -94,11 +94,11 @@ bool setPixelBounds(const Corners& p, const sensors::PinholeCamera& camera, Rast
 
 }  // namespace
 
-std::vector<RasterFace> cameraFaces(const std::vector<geometry::ExactBox>& boxes,
-                                    const sensors::PinholeCamera& camera) {
+void cameraFaces(const std::vector<geometry::ExactBox>& boxes, const sensors::PinholeCamera& camera,
+                 std::vector<RasterFace>& faces) {
   const Eigen::Matrix3d camera_from_world = camera.world_from_camera.cast<double>().transpose();
   const Eigen::Vector3d origin = camera.origin.cast<double>();
-  std::vector<RasterFace> faces;
+  faces.clear();
   for (std::size_t b = 0; b < boxes.size(); ++b) {
     const geometry::ExactBox& box = boxes[b];
     for (int axis = 0; axis < 3; ++axis) {
@@ -118,7 +118,6 @@ std::vector<RasterFace> cameraFaces(const std::vector<geometry::ExactBox>& boxes
       }
     }
   }
-  return faces;
 }
 
 double distanceToBox(const geometry::ExactBox& box, const Eigen::Vector3d& point) {

@@ -40,8 +40,9 @@ struct RasterFace {
 /// The box faces `camera` may see: the front faces (the camera outside their plane) whose
 /// conservative pixel box meets the image. Bounds come from the face clipped at 1 mm in front of
 /// the camera; a caster treats a camera within kNearestTrustedSurfaceM of any box separately.
-std::vector<RasterFace> cameraFaces(const std::vector<geometry::ExactBox>& boxes,
-                                    const sensors::PinholeCamera& camera);
+/// They replace the contents of `faces`, whose storage is reused from frame to frame.
+void cameraFaces(const std::vector<geometry::ExactBox>& boxes, const sensors::PinholeCamera& camera,
+                 std::vector<RasterFace>& faces);
 
 /// A camera closer than this to a box is not rasterised (the faces' pixel bounds clip at 1 mm).
 inline constexpr double kNearestTrustedSurfaceM = 2e-3;

@@ -203,18 +203,25 @@ struct RasterRayCaster::Impl {
 
   explicit Impl(const physics::World& w) : world(w), embree(w), boxes(casterBoxes(w)) {}
 
-  // The nearest exact hit over every box, the lower box on a tie: what the Embree caster returns.
+  // Offers box b's exact hit: kept when nearer than `nearest` (whose box is `best`), so that boxes
+  // offered in ascending order keep the lower box on a tie.
+  void offer(int b, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, int& best,
+             geometry::ExactBoxHit& nearest) const {
+    geometry::ExactBoxHit hit;
+    if (geometry::rayMeetsBox(boxes.boxes[static_cast<std::size_t>(b)], origin, direction, hit) &&
+        hit.distance < nearest.distance) {
+      nearest = hit;
+      best = b;
+    }
+  }
+
+  // The nearest exact hit over every box, the lower box on a tie: the exact answer.
   [[nodiscard]] int nearestExactHit(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                                     geometry::ExactBoxHit& nearest) const {
     int best = -1;
     nearest.distance = std::numeric_limits<double>::infinity();
     for (std::size_t b = 0; b < boxes.boxes.size(); ++b) {
-      geometry::ExactBoxHit hit;
-      if (geometry::rayMeetsBox(boxes.boxes[b], origin, direction, hit) &&
-          hit.distance < nearest.distance) {
-        nearest = hit;
-        best = static_cast<int>(b);
-      }
+      offer(static_cast<int>(b), origin, direction, best, nearest);
     }
     return best;
   }
@@ -243,21 +250,15 @@ struct RasterRayCaster::Impl {
     }
   }
 
-  // The nearer exact hit of two boxes (either may be -1), the lower box on a tie.
+  // The nearer exact hit of two boxes (either may be -1, or both the same), the lower on a tie.
   [[nodiscard]] int nearerExactHit(int first, int second, const Eigen::Vector3d& origin,
                                    const Eigen::Vector3d& direction,
                                    geometry::ExactBoxHit& nearest) const {
     int best = -1;
     nearest.distance = std::numeric_limits<double>::infinity();
-    for (const int b : {std::min(first, second), std::max(first, second)}) {
-      geometry::ExactBoxHit hit;
-      if (b >= 0 && b != best &&
-          geometry::rayMeetsBox(boxes.boxes[static_cast<std::size_t>(b)], origin, direction, hit) &&
-          hit.distance < nearest.distance) {
-        nearest = hit;
-        best = b;
-      }
-    }
+    const int lower = std::min(first, second), higher = std::max(first, second);
+    if (lower >= 0) offer(lower, origin, direction, best, nearest);
+    if (higher >= 0 && higher != lower) offer(higher, origin, direction, best, nearest);
     return best;
   }
 
@@ -328,7 +329,8 @@ void RasterRayCaster::prepareCamera(const sensors::PinholeCamera& camera) {
     impl.origin_in_box[b] = geometry::originInBox(boxes[b], origin);
     if (distanceToBox(boxes[b], origin) <= kNearestTrustedSurfaceM) impl.exact_everywhere = true;
   }
-  impl.faces = impl.exact_everywhere ? std::vector<RasterFace>{} : cameraFaces(boxes, camera);
+  impl.faces.clear();
+  if (!impl.exact_everywhere) cameraFaces(boxes, camera, impl.faces);
   impl.face_entries.clear();
   impl.face_body.clear();
   for (const RasterFace& face : impl.faces) {

@@ -258,7 +258,8 @@ TEST(RasterFaces, AbuttingBoxesLeaveNoHoleAndNoPixelCoveredTwice) {
   ASSERT_GE(right, 0);
   for (const float height : {0.5f, 0.37f}) {  // through the shared edge's middle, and off it
     const TestCamera view(Eigen::Vector3f(1.0f, 0.0f, height), 0.0, 0.0, 640, 480);
-    const std::vector<casting::RasterFace> faces = casting::cameraFaces(boxes.boxes, view.camera);
+    std::vector<casting::RasterFace> faces;
+    casting::cameraFaces(boxes.boxes, view.camera, faces);
     int inside_one = 0, in_band = 0;
     for (int v = 0; v < 480; ++v) {
       for (int u = 0; u < 640; ++u) {
