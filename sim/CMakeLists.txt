@@ -7,6 +7,7 @@
 #   io         <- nav                               (PNG, PCL io, nlohmann_json private)
 #   experiment <- casting, physics, spec, io, geometry, sensors, nav
 #   render     <- experiment and everything below   (OSMesa private)
+#   rosbag     <- experiment, io, nav                (librosbag private, C++17 inside)
 find_package(Bullet REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(embree 3 REQUIRED)
@@ -21,6 +22,8 @@ add_subdirectory(io)
 add_subdirectory(experiment)
 # Snapshots build on the simulator, never the other way round.
 add_subdirectory(render)
+# ROS bags of trials, for the CLI; nothing below depends on them.
+add_subdirectory(rosbag)
 
 # Everything but the snapshots, for the CLI, the benchmarks and the tests.
 add_library(corridor_sim INTERFACE)

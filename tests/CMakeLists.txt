@@ -78,6 +78,11 @@ corridor_test(render_tests
     sim/render/sweep_plot_test.cpp
     sim/render/top_view_test.cpp
   LIBS corridor_render PNG::PNG nlohmann_json::nlohmann_json)
+corridor_test(rosbag_tests
+  SOURCES
+    sim/rosbag/bag_navigation_test.cpp
+    sim/rosbag/trial_bag_test.cpp
+  LIBS corridor_rosbag corridor_sim)
 corridor_test(tools_tests
   SOURCES
     tools/arithmetic_class_test.cpp

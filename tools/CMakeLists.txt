@@ -6,6 +6,7 @@ add_executable(corridor-sim
   corridor_sim_main.cpp
   drive_command.cpp
   frame_stats_text.cpp
+  navigate_command.cpp
   output_folder.cpp
   run_command.cpp
   snapshot_command.cpp
@@ -15,7 +16,7 @@ add_executable(corridor-sim
   validate_command.cpp
 )
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(corridor-sim PRIVATE corridor_sim corridor_render CLI11::CLI11 nlohmann_json::nlohmann_json corridor_warnings)
+target_link_libraries(corridor-sim PRIVATE corridor_sim corridor_render corridor_rosbag CLI11::CLI11 nlohmann_json::nlohmann_json corridor_warnings)
 
 if(CORRIDOR_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -11,6 +11,7 @@
 #include "tools/capture_command.h"
 #include "tools/cli_flags.h"
 #include "tools/drive_command.h"
+#include "tools/navigate_command.h"
 #include "tools/run_command.h"
 #include "tools/snapshot_command.h"
 #include "tools/study_command.h"
@@ -41,7 +42,7 @@ int main(int argc, char** argv) {
   const std::vector<tools::Subcommand> subcommands = {
       tools::addValidateCommand(app), tools::addDriveCommand(app), tools::addCaptureCommand(app),
       tools::addRunCommand(app),      tools::addStudyCommand(app), tools::addSnapshotCommand(app),
-      tools::addFramesCommand(app),   tools::addMergeCommand(app)};
+      tools::addFramesCommand(app),   tools::addMergeCommand(app), tools::addNavigateCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

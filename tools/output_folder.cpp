@@ -20,7 +20,7 @@ const std::set<std::string> kResultNames = {"trials.jsonl",   "trials.journal.js
                                             "chase.png",      "depth.png",
                                             "preview.png",    "cloud.pcd",
                                             "stats.txt",      "panel.png",
-                                            "nav.json"};
+                                            "nav.json",       "nav.jsonl"};
 
 bool isResultName(std::string name) {
   // writeFileAtomically's NAME.partial, left behind by a crash, is that result cut short.

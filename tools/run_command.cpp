@@ -14,6 +14,7 @@
 #include "sim/io/atomic_file.h"
 #include "sim/render/gl_canvas.h"
 #include "sim/render/trial_views.h"
+#include "sim/rosbag/trial_bag.h"
 #include "sim/spec/scenario_spec.h"
 #include "tools/cli_flags.h"
 #include "tools/output_folder.h"
@@ -39,6 +40,29 @@ void printSummary(std::ostream& out, const sim::spec::ScenarioSpec& scenario,
       << r.mean_dropout_fraction << '\n';
 }
 
+// A bag goes to a file that is not a folder, in a folder that exists, and replaces a file only
+// when asked to.
+bool bagFileWritable(const std::string& path, bool overwrite, std::ostream& errors) {
+  namespace fs = std::filesystem;
+  const fs::path file(path);
+  const fs::path parent = file.has_parent_path() ? file.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (fs::is_directory(file, ec)) {
+    errors << "corridor-sim: run: --bag " << path << ": is a folder, not a file\n";
+    return false;
+  }
+  if (!fs::is_directory(parent, ec)) {
+    errors << "corridor-sim: run: --bag " << path << ": no folder " << parent.string() << '\n';
+    return false;
+  }
+  if (fs::exists(file, ec) && !overwrite) {
+    errors << "corridor-sim: run: --bag " << path
+           << ": the file exists (--overwrite replaces it)\n";
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 int runTrialCommand(const RunOptions& options, std::ostream& out, std::ostream& errors) {
@@ -48,8 +72,23 @@ int runTrialCommand(const RunOptions& options, std::ostream& out, std::ostream& 
   const sim::spec::ScenarioSpec& scenario = selection->scenario;
   if (!options.out_dir.empty() && !makeResultFolder(options.out_dir, options.overwrite, errors))
     return 2;
+  if (!options.bag_file.empty() && !bagFileWritable(options.bag_file, options.overwrite, errors))
+    return 2;
   sim::experiment::Trial trial(scenario, selection->seed, selection->condition, selection->index);
-  const sim::experiment::TrialRecord& r = trial.run();
+  const sim::experiment::TrialRecord* record = nullptr;
+  if (options.bag_file.empty()) {
+    record = &trial.run();
+  } else {
+    try {
+      record = &sim::rosbag::runTrialIntoBag(trial, options.bag_file,
+                                             {.points_every = options.bag_points_every,
+                                              .depth_in_metres = options.bag_depth == "32FC1"});
+    } catch (const std::runtime_error& e) {
+      errors << "corridor-sim: run: --bag: " << e.what() << '\n';
+      return 2;
+    }
+  }
+  const sim::experiment::TrialRecord& r = *record;
   if (options.json) {
     out << sim::experiment::toJsonLine(r) << '\n';
   } else {
@@ -101,6 +140,16 @@ Subcommand addRunCommand(CLI::App& app) {
       "write trial.json, trajectory.csv, top.png (and chase.png if it failed) here");
   addOverwriteFlag(*command, o.overwrite);
   command->add_flag("--json", o.json, "print the trial's trials.jsonl object");
+  command->add_option("--bag", o.bag_file, "write the trial as a ROS 1 bag (docs/rosbags.md)");
+  command
+      ->add_option("--bag-points-every", o.bag_points_every,
+                   "the bag's point cloud every N-th frame, 0: none (default 10)")
+      ->check(CLI::NonNegativeNumber);
+  command
+      ->add_option("--bag-depth", o.bag_depth,
+                   "the bag's depth image: 16UC1 (mm, as the openni drivers) or 32FC1 (m)")
+      ->check(CLI::IsMember({"16UC1", "32FC1"}))
+      ->capture_default_str();
   return {command, [flags] {
             if (*flags->choice.seed_given) flags->options.seed = flags->choice.seed;
             return runTrialCommand(flags->options, std::cout, std::cerr);

@@ -117,6 +117,7 @@ void Trial::senseAndDecide() {
   if (faults_.frame) faults_.frame(frame_, frame_index_ - 1);
   nav::Pose2 odometry = robot_->odometry().pose();
   if (faults_.odometry) faults_.odometry(odometry, time());
+  last_odometry_ = odometry;
   const nav::NavigatorOutput& out = navigator_->step(frame_, scenario_.robot.kinect, odometry);
   robot_->command(out.command);
   ++record_.frames;
@@ -141,6 +142,7 @@ void Trial::senseAndDecide() {
   }
   record_.min_clearance_m = std::min(record_.min_clearance_m, clearance());
   recordEvidence(out);
+  if (frame_observer_) frame_observer_(*this);
 }
 
 void Trial::recordEvidence(const nav::NavigatorOutput& out) {

@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "nav/depth_frame.h"
@@ -52,6 +53,12 @@ class Trial {
     robot_->applyImpulse(linear_ns, angular_nms);
   }
 
+  /// Calls `observer` at every frame from the next on, once the navigator has decided and before
+  /// the physics moves on: the robot stands where the frame was taken (for recorders).
+  void setFrameObserver(std::function<void(const Trial&)> observer) {
+    frame_observer_ = std::move(observer);
+  }
+
   /// Advances one physics step (sensing and deciding first when a frame is due); returns false
   /// once the trial has ended.
   bool step();
@@ -74,6 +81,10 @@ class Trial {
   /// The navigation stack, for its parameters and its perception's last result (grids, lines,
   /// points) beside navigation().
   [[nodiscard]] const nav::Navigator& navigator() const { return *navigator_; }
+  /// The scenario as this trial runs it.
+  [[nodiscard]] const spec::ScenarioSpec& scenario() const { return scenario_; }
+  /// The wheel-odometry pose the navigator received with the last frame.
+  [[nodiscard]] const nav::Pose2& lastOdometry() const { return last_odometry_; }
   /// The last depth frame the Kinect delivered.
   [[nodiscard]] const nav::DepthFrame& lastFrame() const { return frame_; }
   /// What the Kinect's faults and light did to the last frame's pixels.
@@ -119,7 +130,9 @@ class Trial {
   double reference_error_sq_sum_ = 0.0;
   int reference_samples_ = 0;
   nav::Pose2 last_pose_;
+  nav::Pose2 last_odometry_;
   TrialFaults faults_;
+  std::function<void(const Trial&)> frame_observer_;
   // The last frames' evidence and the rules that turn it into the cause at the end.
   FailureCauseRules cause_rules_;
   std::vector<FrameEvidence> evidence_;

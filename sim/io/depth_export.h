@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "nav/depth_frame.h"
@@ -8,6 +9,13 @@ namespace corridor::sim::io {
 
 /// Units of a 16-bit depth PNG: millimetres (OpenNI, ROS 16UC1) or 1/5000 m (TUM RGB-D).
 enum class DepthPngScale { kMillimetre, kTum5000 };
+
+/// A depth's 16-bit sample in `scale`'s units, rounded; 0 for no depth (NaN, not positive) and
+/// for depths beyond 16 bits. The PNGs and the ROS bags' 16UC1 images both hold these.
+[[nodiscard]] std::uint16_t depthSample16(float z_m, DepthPngScale scale);
+
+/// A 16-bit sample back in metres: NaN for 0.
+[[nodiscard]] float depthFromSample16(std::uint16_t sample, DepthPngScale scale);
 
 /// Writes the frame as a 16-bit grey PNG, 0 where invalid; depths beyond 16 bits are written as 0.
 /// The file appears whole or not at all (written beside, then renamed). Throws std::runtime_error.

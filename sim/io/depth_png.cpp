@@ -73,14 +73,22 @@ void requireConsistent(const nav::DepthFrame& frame, const std::string& path) {
 
 }  // namespace
 
+std::uint16_t depthSample16(float z_m, DepthPngScale scale) {
+  const double value =
+      std::isfinite(z_m) && z_m > 0.0f ? std::round(z_m * unitsPerMetre(scale)) : 0.0;
+  return static_cast<std::uint16_t>(value > 65535.0 ? 0.0 : value);
+}
+
+float depthFromSample16(std::uint16_t sample, DepthPngScale scale) {
+  return sample == 0 ? std::numeric_limits<float>::quiet_NaN()
+                     : static_cast<float>(sample / unitsPerMetre(scale));
+}
+
 void writeDepthPng(const nav::DepthFrame& frame, const std::string& path, DepthPngScale scale) {
   requireConsistent(frame, path);
   std::vector<png_byte> samples(frame.depth_m.size() * 2);
-  const double units = unitsPerMetre(scale);
   for (std::size_t i = 0; i < frame.depth_m.size(); ++i) {
-    const float z = frame.depth_m[i];
-    const double value = std::isfinite(z) && z > 0.0f ? std::round(z * units) : 0.0;
-    const auto sample = static_cast<std::uint16_t>(value > 65535.0 ? 0.0 : value);
+    const std::uint16_t sample = depthSample16(frame.depth_m[i], scale);
     samples[2 * i] = static_cast<png_byte>(sample >> 8);
     samples[2 * i + 1] = static_cast<png_byte>(sample & 0xFF);
   }
@@ -140,11 +148,9 @@ nav::DepthFrame readDepthPng(const std::string& path, const nav::CameraIntrinsic
   png_read_image(png, row_pointers.data());
   png_destroy_read_struct(&png, &info, nullptr);
   frame.reset(intrinsics, 0.0);
-  const double units = unitsPerMetre(scale);
   for (std::size_t i = 0; i < frame.depth_m.size(); ++i) {
-    const unsigned sample = (static_cast<unsigned>(rows[2 * i]) << 8) | rows[2 * i + 1];
-    frame.depth_m[i] =
-        sample == 0 ? std::numeric_limits<float>::quiet_NaN() : static_cast<float>(sample / units);
+    const auto sample = static_cast<std::uint16_t>((rows[2 * i] << 8) | rows[2 * i + 1]);
+    frame.depth_m[i] = depthFromSample16(sample, scale);
   }
   return frame;
 }

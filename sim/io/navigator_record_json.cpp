@@ -81,7 +81,7 @@ Json ndJson(const nav::NavigatorOutput& output) {
 }  // namespace
 
 std::string navigatorRecordJson(const nav::NavigatorOutput& output,
-                                const nav::PerceptionResult& perception) {
+                                const nav::PerceptionResult& perception, JsonLayout layout) {
   Json j;
   // Lines, the follow-wall goal and ND's bearings are all in the robot's base frame (x forward,
   // y left, metres and radians).
@@ -105,7 +105,7 @@ std::string navigatorRecordJson(const nav::NavigatorOutput& output,
   j["nd"] = ndJson(output);
   j["command"] = {{"v_mps", number(output.command.linear_mps)},
                   {"w_radps", number(output.command.angular_radps)}};
-  return j.dump(2) + "\n";
+  return (layout == JsonLayout::kPretty ? j.dump(2) : j.dump()) + "\n";
 }
 
 }  // namespace corridor::sim::io

@@ -7,8 +7,11 @@
 
 namespace corridor::sim::io {
 
-/// The navigator's debug record of one frame as a JSON object (pretty-printed, ending in a
-/// newline), for `corridor-sim frames`:
+/// How a JSON object is laid out: indented over lines (nav.json), or on one line (nav.jsonl).
+enum class JsonLayout { kPretty, kOneLine };
+
+/// The navigator's debug record of one frame as a JSON object ending in a newline, for
+/// `corridor-sim frames` (pretty) and `corridor-sim navigate` (one line per frame):
 ///   stamp_s, status, perception_status,
 ///   floor {found, height_m, pitch_down_rad, used_nominal_mount},
 ///   lines {left, right} each {found, offset_m, direction_rad, inliers, confidence},
@@ -19,6 +22,7 @@ namespace corridor::sim::io {
 /// result: estimated, or nominal when used_nominal_mount). Non-finite numbers are written as the
 /// strings "nan", "inf", "-inf", as in trials.jsonl.
 [[nodiscard]] std::string navigatorRecordJson(const nav::NavigatorOutput& output,
-                                              const nav::PerceptionResult& perception);
+                                              const nav::PerceptionResult& perception,
+                                              JsonLayout layout = JsonLayout::kPretty);
 
 }  // namespace corridor::sim::io

@@ -24,6 +24,7 @@ allowed=(
   "sim/io:nav"
   "sim/experiment:sim/casting sim/physics sim/spec sim/io sim/geometry sensors nav"
   "sim/render:sim/experiment sim/casting sim/physics sim/spec sim/io sim/geometry sensors nav"
+  "sim/rosbag:sim/experiment sim/io nav"
 )
 for line in "${allowed[@]}"; do
   folder=${line%%:*}
@@ -47,7 +48,10 @@ report "Embree only in sim/casting/ sources" \
   "$(grep -rnE '#include *[<"]embree' nav sensors sim tools | grep -vE '^sim/casting/[a-z_]+\.cpp:')"
 report "GL and OSMesa only in sim/render/ sources" \
   "$(grep -rnE '#include *[<"]GL/' nav sensors sim tools | grep -vE '^sim/render/[a-z_]+\.cpp:')"
+report "ROS headers only in sim/rosbag/ C++17 sources and its private ros_time.h" \
+  "$(grep -rnE '#include *[<"](rosbag|ros|sensor_msgs|nav_msgs|geometry_msgs|tf2_msgs|visualization_msgs|std_msgs)/' nav sensors sim tools |
+    grep -vE '^sim/rosbag/(bag_[a-z_]+\.cpp|ros_time\.h):')"
 if [ "$status" -eq 0 ]; then
-  echo "every folder includes only what its line allows; Bullet, yaml-cpp, Embree and GL stay private"
+  echo "every folder includes only what its line allows; Bullet, yaml-cpp, Embree, GL and ROS stay private"
 fi
 exit "$status"

@@ -1,0 +1,168 @@
+// A trial recorded into a ROS bag and read back with librosbag: the topics, their types, counts,
+// stamps and frames, the depth images against the trial's depth.png, and the tf chain.
+#include "sim/rosbag/trial_bag.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "sim/io/depth_export.h"
+#include "sim/rosbag/bag_poses.h"
+#include "sim/rosbag/bag_reader.h"
+#include "sim/spec/scenario_spec.h"
+#include "tests/sim/rosbag/recorded_trial.h"
+
+namespace corridor::sim::rosbag {
+namespace {
+
+using testing::RecordedTrial;
+
+const RecordedTrial& trial() {
+  static RecordedTrial recorded;
+  if (recorded.frames.empty())
+    testing::recordTrial(recorded, "trial_bag_test", {.points_every = 4});
+  return recorded;
+}
+
+TEST(TrialBag, HoldsEveryTopicWithItsTypeAndOneMessageAFrame) {
+  const RecordedTrial& t = trial();
+  ASSERT_GT(t.frames.size(), 20u);
+  const std::size_t n = t.frames.size();
+  const std::map<std::string, std::pair<std::string, std::size_t>> expected = {
+      {"/tf", {"tf2_msgs/TFMessage", n}},
+      {"/camera/depth/image_raw", {"sensor_msgs/Image", n}},
+      {"/camera/depth/camera_info", {"sensor_msgs/CameraInfo", n}},
+      {"/camera/depth/points", {"sensor_msgs/PointCloud2", (n + 3) / 4}},
+      {"/odom", {"nav_msgs/Odometry", n}},
+      {"/cmd_vel", {"geometry_msgs/Twist", n}},
+      {"/ground_truth/pose", {"geometry_msgs/PoseStamped", n}},
+      {"/corridor/local_map", {"nav_msgs/OccupancyGrid", n}},
+      {"/corridor/skirting_lines", {"visualization_msgs/MarkerArray", n}},
+      {"/corridor/nd", {"visualization_msgs/MarkerArray", n}}};
+  std::map<std::string, std::pair<std::string, std::size_t>> found;
+  for (const BagTopic& topic : BagReader(t.bag).topics()) {
+    found[topic.name] = {topic.type, topic.messages};
+  }
+  EXPECT_EQ(found, expected);
+}
+
+TEST(TrialBag, StampsAreTheFramesTimesAndFramesAreNamed) {
+  const RecordedTrial& t = trial();
+  std::map<std::string, std::vector<double>> stamps;
+  std::set<std::string> depth_frames, odometry_frames, tf_edges, marker_frames;
+  BagVisitor visitor;
+  visitor.depth_image = [&](const std::string& topic, double s, const BagDepthImage& image) {
+    stamps[topic].push_back(s);
+    depth_frames.insert(image.frame_id);
+  };
+  visitor.camera_info = [&](const std::string& topic, double s, const BagCameraInfo& info) {
+    stamps[topic].push_back(s);
+    depth_frames.insert(info.frame_id);
+  };
+  visitor.odometry = [&](const std::string& topic, double s, const BagOdometry& o) {
+    stamps[topic].push_back(s);
+    odometry_frames.insert(o.frame_id + ">" + o.child_frame_id);
+  };
+  visitor.transform = [&](const std::string&, double, const BagTransform& e) {
+    tf_edges.insert(e.parent + ">" + e.child);
+  };
+  visitor.markers = [&](const std::string& topic, double s, const std::vector<BagMarker>& m) {
+    stamps[topic].push_back(s);
+    for (const BagMarker& marker : m) marker_frames.insert(marker.frame_id);
+  };
+  BagReader(t.bag).read({"/camera/depth/image_raw", "/camera/depth/camera_info", "/odom", "/tf",
+                         "/corridor/skirting_lines", "/corridor/nd"},
+                        visitor);
+  for (const auto& [topic, times] : stamps) {
+    ASSERT_EQ(times.size(), t.frames.size()) << topic;
+    for (std::size_t k = 0; k < times.size(); ++k) {
+      // ROS stamps hold whole nanoseconds.
+      EXPECT_NEAR(times[k], t.frames[k].stamp_s, 1e-9) << topic << " frame " << k;
+      if (k > 0) {
+        EXPECT_GT(times[k], times[k - 1]) << topic << " frame " << k;
+      }
+    }
+  }
+  EXPECT_EQ(depth_frames, std::set<std::string>{"camera_depth_optical_frame"});
+  EXPECT_EQ(odometry_frames, std::set<std::string>{"odom>base_link"});
+  EXPECT_EQ(tf_edges, (std::set<std::string>{"map>odom", "odom>base_link",
+                                             "base_link>camera_depth_optical_frame"}));
+  EXPECT_EQ(marker_frames, std::set<std::string>{"base_link"});
+}
+
+TEST(TrialBag, DepthImagesHoldTheSamplesOfTheFramesDepthPng) {
+  const RecordedTrial& t = trial();
+  std::size_t k = 0;
+  std::size_t checked = 0;
+  BagVisitor visitor;
+  visitor.depth_image = [&](const std::string&, double, const BagDepthImage& image) {
+    const nav::DepthFrame& frame = t.frames[k].depth;
+    if (k % 10 == 0) {  // a PNG of every tenth frame: the round trip is the same for all
+      const std::string png = t.dir + "/depth_" + std::to_string(k) + ".png";
+      io::writeDepthPng(frame, png);
+      const nav::DepthFrame read = io::readDepthPng(png, frame.intrinsics);
+      ASSERT_EQ(image.millimetres.size(), read.depth_m.size());
+      std::size_t valid = 0;
+      for (std::size_t i = 0; i < read.depth_m.size(); ++i) {
+        const std::uint16_t sample = image.millimetres[i];
+        ASSERT_EQ(sample, io::depthSample16(read.depth_m[i], io::DepthPngScale::kMillimetre));
+        valid += sample != 0;
+      }
+      EXPECT_GT(valid, read.depth_m.size() / 4);  // the comparison saw depths, not just holes
+      ++checked;
+    }
+    ++k;
+  };
+  BagReader(t.bag).read({"/camera/depth/image_raw"}, visitor);
+  EXPECT_EQ(k, t.frames.size());
+  EXPECT_GE(checked, 3u);
+}
+
+// Composing the tf edges of a frame's time: camera -> base_link -> odom is the odometry pose
+// the navigator had with the nominal mount, and map -> odom -> base_link is the true pose.
+TEST(TrialBag, TheTfChainResolvesTheCameraInOdomAndMapAtEveryFrame) {
+  const RecordedTrial& t = trial();
+  std::map<double, std::map<std::string, Eigen::Isometry3d>> edges;
+  BagVisitor visitor;
+  visitor.transform = [&](const std::string&, double s, const BagTransform& e) {
+    const auto& p = e.pose;
+    Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();
+    transform.translate(Eigen::Vector3d(p.position[0], p.position[1], p.position[2]));
+    transform.rotate(
+        Eigen::Quaterniond(p.orientation[3], p.orientation[0], p.orientation[1], p.orientation[2]));
+    edges[s][e.parent + ">" + e.child] = transform;
+  };
+  BagReader(t.bag).read({"/tf"}, visitor);
+  ASSERT_EQ(edges.size(), t.frames.size());
+  const Eigen::Isometry3d mount = t.scenario.robot.kinect.T_base_camera();
+  std::size_t k = 0;
+  for (const auto& [stamp, at] : edges) {
+    const RecordedTrial::Frame& f = t.frames[k++];
+    ASSERT_EQ(at.size(), 3u) << "at " << stamp << " s";
+    const Eigen::Isometry3d odom_camera =
+        at.at("odom>base_link") * at.at("base_link>camera_depth_optical_frame");
+    EXPECT_TRUE(odom_camera.isApprox(isometryOf(f.odometry) * mount, 1e-12)) << "at " << stamp;
+    // Bullet's single-precision rotation is orthonormal to about 1e-7; its quaternion is exact.
+    const Eigen::Isometry3d map_base = at.at("map>odom") * at.at("odom>base_link");
+    EXPECT_TRUE(map_base.isApprox(f.ground_truth, 1e-6)) << "at " << stamp;
+    EXPECT_LT((map_base.translation() - f.ground_truth.translation()).norm(), 1e-6);
+  }
+}
+
+TEST(TrialBag, AFailedWriteLeavesNoFile) {
+  const std::string dir = testing::scratchFolder("trial_bag_no_file");
+  const std::string path = dir + "/missing_folder/trial.bag";
+  EXPECT_THROW(TrialBagRecorder recorder(path), std::runtime_error);
+  {
+    TrialBagRecorder unfinished(dir + "/unfinished.bag");
+  }  // destroyed without finish(): the partial file goes with it
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace corridor::sim::rosbag
