@@ -87,13 +87,14 @@ corridor_test(tools_tests
   SOURCES
     tools/arithmetic_class_test.cpp
     tools/bad_input_catalogue_test.cpp
+    tools/navigate_cli_test.cpp
     tools/output_folder_cli_test.cpp
     tools/snapshot_cli_test.cpp
     tools/study_progress_test.cpp
     tools/study_resume_test.cpp
     tools/validate_cli_test.cpp
     ${PROJECT_SOURCE_DIR}/tools/study_progress.cpp
-  LIBS corridor_render nlohmann_json::nlohmann_json)
+  LIBS corridor_render corridor_rosbag nlohmann_json::nlohmann_json)
 add_dependencies(tools_tests corridor-sim)
 
 # The golden study: one committed answer (tests/golden) that every kernel path must give. The
@@ -109,6 +110,12 @@ if(NOT CORRIDOR_SANITIZE)
   list(APPEND CORRIDOR_GOLDEN_TESTS GoldenStudyAvx512Paths GoldenStudyBaselinePaths)
 endif()
 set_tests_properties(${CORRIDOR_GOLDEN_TESTS} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+
+# A trial's bag as Debian's python3-rosbag reads it (Debian's own python: another on PATH does
+# not see Debian's modules).
+add_test(NAME TrialBagPython
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/trial_bag_python_test.py
+                 $<TARGET_FILE:corridor-sim> ${PROJECT_SOURCE_DIR})
 
 add_test(NAME DependencyRule
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/dependency_rule_test.sh ${PROJECT_SOURCE_DIR})

@@ -14,9 +14,10 @@ inline constexpr const char* kOdomFrame = "odom";
 inline constexpr const char* kBaseFrame = "base_link";
 inline constexpr const char* kDepthFrame = "camera_depth_optical_frame";
 
-/// A transform as a bag's translation and quaternion.
+/// A transform as a bag's translation and unit quaternion (normalised: Bullet's single-precision
+/// rotations are orthonormal to about 1e-7, and RViz warns of quaternions that are not unit).
 inline BagPose bagPose(const Eigen::Isometry3d& transform) {
-  const Eigen::Quaterniond q(transform.rotation());
+  const Eigen::Quaterniond q = Eigen::Quaterniond(transform.rotation()).normalized();
   const Eigen::Vector3d t = transform.translation();
   return {{t.x(), t.y(), t.z()}, {q.x(), q.y(), q.z(), q.w()}};
 }

@@ -13,6 +13,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 
 #include "sim/rosbag/ros_time.h"
@@ -101,11 +102,14 @@ struct BagWriter::Impl {
   std::string partial_path;
   ::rosbag::Bag bag;
   bool closed = false;
+  std::optional<double> next_receipt_s;
 
   template <class Message>
   void write(const std::string& topic, double stamp_s, const Message& message) {
+    const double filed_s = next_receipt_s.value_or(stamp_s);
+    next_receipt_s.reset();
     try {
-      bag.write(topic, bagTime(stamp_s), message);
+      bag.write(topic, bagTime(filed_s), message);
     } catch (const std::exception& e) {
       throw std::runtime_error(path + ": cannot write " + topic + ": " + e.what());
     }
@@ -130,6 +134,8 @@ BagWriter::~BagWriter() {
   }
   std::remove(impl_->partial_path.c_str());
 }
+
+void BagWriter::fileNextAt(double receipt_s) { impl_->next_receipt_s = receipt_s; }
 
 void BagWriter::writeTransforms(const std::string& topic, double stamp_s,
                                 const std::vector<BagTransform>& transforms) {

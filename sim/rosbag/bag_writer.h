@@ -10,7 +10,7 @@ namespace corridor::sim::rosbag {
 
 /// A ROS 1 bag being written with Debian's librosbag. Every message carries the given stamp in its
 /// header (the simulated clock) and is filed under it in the bag (1 ns for a stamp of 0: a bag
-/// cannot hold time 0). The file is written beside `path` and renamed on close(), so that a bag
+/// cannot hold time 0), unless fileNextAt() says otherwise. The file is written beside `path` and renamed on close(), so that a bag
 /// appears whole or not at all; an unclosed writer removes its partial file.
 class BagWriter {
  public:
@@ -19,6 +19,10 @@ class BagWriter {
   ~BagWriter();
   BagWriter(const BagWriter&) = delete;
   BagWriter& operator=(const BagWriter&) = delete;
+
+  /// Files the next message under `receipt_s` instead of its stamp, as a recorder files a
+  /// message when it arrives, which may be out of the stamps' order.
+  void fileNextAt(double receipt_s);
 
   /// tf2_msgs/TFMessage.
   void writeTransforms(const std::string& topic, double stamp_s,
