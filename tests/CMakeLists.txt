@@ -90,6 +90,7 @@ corridor_test(tools_tests
     tools/navigate_cli_test.cpp
     tools/output_folder_cli_test.cpp
     tools/snapshot_cli_test.cpp
+    tools/study_bags_cli_test.cpp
     tools/study_progress_test.cpp
     tools/study_resume_test.cpp
     tools/validate_cli_test.cpp

@@ -10,6 +10,7 @@ add_executable(corridor-sim
   output_folder.cpp
   run_command.cpp
   snapshot_command.cpp
+  study_bags.cpp
   study_command.cpp
   study_progress.cpp
   trial_selection.cpp

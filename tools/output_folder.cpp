@@ -27,7 +27,8 @@ bool isResultName(std::string name) {
   constexpr std::string_view kPartial = ".partial";
   if (name.ends_with(kPartial)) name.resize(name.size() - kPartial.size());
   const bool top_view = name.starts_with("top_") && name.ends_with(".png");
-  return top_view || kResultNames.count(name) != 0;
+  const bool trial_bag = name.starts_with("bag_") && name.ends_with(".bag");
+  return top_view || trial_bag || kResultNames.count(name) != 0;
 }
 
 // The result files in `dir`, sorted; none when it does not exist.

@@ -33,6 +33,7 @@
 #include "sim/spec/spec_error.h"
 #include "tools/cli_flags.h"
 #include "tools/output_folder.h"
+#include "tools/study_bags.h"
 #include "tools/study_progress.h"
 
 namespace corridor::tools {
@@ -278,6 +279,11 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
   if (!p.study.sweep_axis.empty()) out << ", sweep.png";
   for (const auto& file : pictures) out << ", " << file;
   out << " in " << p.asked.out_dir << '\n';
+  if (!g_stop_requested.load() && options.bags != "none") {
+    const StudyBags which = options.bags == "all" ? StudyBags::kAll : StudyBags::kFailed;
+    if (!writeStudyBags(p.study, records, which, options.bag_points_every, dir, out, errors))
+      return 2;
+  }
   if (g_stop_requested.load()) {
     out << "stopped before the end: " << records.size() << " of "
         << records.size() + static_cast<std::size_t>(total) - fresh.size()
@@ -331,6 +337,15 @@ Subcommand addStudyCommand(CLI::App& app) {
       ->check(CLI::Range(1, 1000000));
   auto* out = command->add_option("--out", o.out_dir, "output folder");
   addOverwriteFlag(*command, o.overwrite);
+  command
+      ->add_option("--bags", o.bags,
+                   "replay these trials into ROS bags afterwards: none, failed or all")
+      ->check(CLI::IsMember({"none", "failed", "all"}))
+      ->capture_default_str();
+  command
+      ->add_option("--bag-points-every", o.bag_points_every,
+                   "each bag's point cloud every N-th frame, 0: none (default 10)")
+      ->check(CLI::NonNegativeNumber);
   command
       ->add_option("--resume", o.resume_dir,
                    "finish a stopped study in its output folder (runs only the missing trials)")

@@ -18,6 +18,9 @@ struct StudyOptions {
   /// A stopped study's output folder: run only its missing trials (study, trials and shard come
   /// from its study.json; study_file, out_dir, trials and shard are then ignored).
   std::string resume_dir;
+  /// Which trials to replay into ROS bags afterwards: "none", "failed" or "all".
+  std::string bags = "none";
+  int bag_points_every = 10;  ///< each bag's point cloud every n-th frame; 0: none
   /// Whether `errors` is a terminal: one progress line kept up to date, else one line per trial.
   bool progress_on_terminal = false;
 };
@@ -26,9 +29,10 @@ struct StudyOptions {
 /// after the running trials, keeping every finished one (exit 128 + the signal). Writes
 /// trials.jsonl, summary.csv, report.md, study.json (what merge and resume need), timing.json
 /// (wall-clock times, kept apart so that equal seeds give equal bytes elsewhere) and
-/// top_<condition>.png, one top view per condition linked from report.md. Returns 0, or 2 for a
-/// bad input or when the top views cannot be drawn (one line on `errors`; the results are still
-/// written, the report without pictures).
+/// top_<condition>.png, one top view per condition linked from report.md, and with `bags` the
+/// chosen trials replayed into bag_<condition>_<index>.bag (see writeStudyBags). Returns 0, or 2
+/// for a bad input or when the top views cannot be drawn (one line on `errors`; the results are
+/// still written, the report without pictures).
 int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream& errors);
 
 /// `corridor-sim merge DIR... --out DIR`: joins shard folders into one, as if run unsharded,
@@ -39,7 +43,7 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
 int runMergeCommand(const std::vector<std::string>& shard_dirs, const std::string& out_dir,
                     bool overwrite, std::ostream& out, std::ostream& errors);
 
-/// Adds `study STUDY --out DIR [--threads --shard --trials --overwrite]` and its
+/// Adds `study STUDY --out DIR [--threads --shard --trials --overwrite --bags]` and its
 /// `study --resume DIR` to `app`.
 Subcommand addStudyCommand(CLI::App& app);
 

@@ -10,8 +10,9 @@ namespace corridor::sim::rosbag {
 
 /// A ROS 1 bag being written with Debian's librosbag. Every message carries the given stamp in its
 /// header (the simulated clock) and is filed under it in the bag (1 ns for a stamp of 0: a bag
-/// cannot hold time 0), unless fileNextAt() says otherwise. The file is written beside `path` and renamed on close(), so that a bag
-/// appears whole or not at all; an unclosed writer removes its partial file.
+/// cannot hold time 0), unless fileNextAt() says otherwise. The file is written beside `path` and
+/// renamed on close(), so that a bag appears whole or not at all; an unclosed writer removes its
+/// partial file.
 class BagWriter {
  public:
   /// Throws std::runtime_error naming the file when it cannot be created.

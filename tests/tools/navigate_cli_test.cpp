@@ -20,19 +20,19 @@ using sim::rosbag::BagWriter;
 
 // How to spoil the small bag below.
 struct Spoil {
-  bool rgb_image = false;          // an rgb8 image on the depth topic
-  bool stamps_back = false;        // the third frame stamped before the second
-  bool wrong_size = false;         // camera info for another size than the images'
-  bool info_late = false;          // the camera info only after the first frame
-  bool odometry_back = false;      // odometry stamps that go back
+  bool rgb_image = false;      // an rgb8 image on the depth topic
+  bool stamps_back = false;    // the third frame stamped before the second
+  bool wrong_size = false;     // camera info for another size than the images'
+  bool info_late = false;      // the camera info only after the first frame
+  bool odometry_back = false;  // odometry stamps that go back
 };
 
 // Three 8x6 depth frames at 10 Hz with their camera info and odometry.
 void writeSmallBag(const std::string& path, const Spoil& spoil = {}) {
   BagWriter bag(path);
   const int w = 8, h = 6;
-  const BagCameraInfo info{"camera_depth_optical_frame", spoil.wrong_size ? 16 : w, h, 10.0, 10.0,
-                           3.5, 2.5};
+  const BagCameraInfo info{
+      "camera_depth_optical_frame", spoil.wrong_size ? 16 : w, h, 10.0, 10.0, 3.5, 2.5};
   for (int k = 0; k < 3; ++k) {
     const double t = 0.1 * (k + 1);
     // Spoilt stamps: the message still arrives third (filed under its receipt time).
@@ -44,8 +44,11 @@ void writeSmallBag(const std::string& path, const Spoil& spoil = {}) {
                      {"camera_depth_optical_frame", w, h, "rgb8", 3 * w,
                       std::vector<std::uint8_t>(static_cast<std::size_t>(3 * w * h), 0)});
     } else {
-      BagDepthImage image{"camera_depth_optical_frame", w, h,
-                          std::vector<std::uint16_t>(static_cast<std::size_t>(w * h), 1500), {}};
+      BagDepthImage image{"camera_depth_optical_frame",
+                          w,
+                          h,
+                          std::vector<std::uint16_t>(static_cast<std::size_t>(w * h), 1500),
+                          {}};
       bag.writeDepthImage("/camera/depth/image_raw", image_t, image);
     }
     const double odometry_t = spoil.odometry_back && k == 2 ? 0.05 : t;
@@ -61,8 +64,8 @@ class NavigateCli : public ScratchFolderTest {
   // Runs navigate on `bag` with `flags`: exit 2, one line holding `expected`, nothing written.
   void expectRefused(const std::string& bag, const std::string& flags,
                      const std::string& expected) {
-    const CliResult r = runCli("navigate " + bag + " --out " + (dir_ / "out").string() + " " +
-                               flags);
+    const CliResult r =
+        runCli("navigate " + bag + " --out " + (dir_ / "out").string() + " " + flags);
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
     EXPECT_NE(r.output.find(expected), std::string::npos) << r.output;
@@ -96,7 +99,8 @@ TEST_F(NavigateCli, RefusesATruncatedBag) {
 
 TEST_F(NavigateCli, RefusesAMissingTopicAndATopicOfAnotherType) {
   const std::string path = bag("small.bag");
-  expectRefused(path, "--depth-topic /camera/depth/image", "small.bag: no topic /camera/depth/image");
+  expectRefused(path, "--depth-topic /camera/depth/image",
+                "small.bag: no topic /camera/depth/image");
   expectRefused(path, "--depth-topic /odom",
                 "small.bag: topic /odom holds nav_msgs/Odometry, not sensor_msgs/Image");
   expectRefused(path, "--odom-topic /camera/depth/camera_info",
