@@ -12,6 +12,7 @@
 #include "sim/io/atomic_file.h"
 #include "sim/io/navigator_record_json.h"
 #include "sim/rosbag/bag_navigation.h"
+#include "sim/rosbag/bag_poses.h"
 #include "sim/rosbag/bag_reader.h"
 #include "sim/rosbag/navigator_messages.h"
 #include "sim/spec/robot_spec.h"
@@ -70,6 +71,10 @@ int navigateCommand(const NavigateOptions& o, std::ostream& out, std::ostream& e
                                               step.navigator.perception().result(),
                                               sim::io::JsonLayout::kOneLine);
       if (bag_out) {
+        // The pose it navigated at, so that the markers (base_link) stand in odom on their own.
+        bag_out->writeTransforms(
+            "/tf", step.frame.stamp_s,
+            {{o.odom_frame, o.base_frame, sim::rosbag::bagPose(step.odometry)}});
         sim::rosbag::writeNavigatorMessages(*bag_out, topics, step.frame.stamp_s, step.navigator);
       }
     });

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <string>
 
+#include "sim/rosbag/bag_reader.h"
 #include "sim/rosbag/bag_writer.h"
 #include "tests/tools/cli_runner.h"
 
@@ -80,10 +82,20 @@ class NavigateCli : public ScratchFolderTest {
 
 TEST_F(NavigateCli, TheSmallBagItselfIsNavigated) {
   const std::string path = bag("good.bag");
-  const CliResult r = runCli("navigate " + path + " --out " + (dir_ / "out").string());
+  const std::string bag_out = (dir_ / "decided.bag").string();
+  const CliResult r =
+      runCli("navigate " + path + " --out " + (dir_ / "out").string() + " --bag-out " + bag_out);
   EXPECT_EQ(r.status, 0) << r.output;
   const std::string records = readWholeFile(dir_ / "out" / "nav.jsonl");
   EXPECT_EQ(std::count(records.begin(), records.end(), '\n'), 3) << records;
+  std::map<std::string, std::size_t> counts;
+  for (const auto& topic : sim::rosbag::BagReader(bag_out).topics())
+    counts[topic.name] = topic.messages;
+  EXPECT_EQ(counts, (std::map<std::string, std::size_t>{{"/cmd_vel", 3},
+                                                        {"/corridor/local_map", 3},
+                                                        {"/corridor/nd", 3},
+                                                        {"/corridor/skirting_lines", 3},
+                                                        {"/tf", 3}}));
 }
 
 TEST_F(NavigateCli, RefusesAMissingFileAndOneThatIsNoBag) {
