@@ -21,6 +21,7 @@ using testing::RecordedTrial;
 
 struct Navigated {
   std::vector<nav::NavigatorOutput> outputs;
+  std::vector<nav::Pose2> odometry;  // the pose each frame was navigated at
   std::vector<std::string> records;  // nav.jsonl's lines
 };
 
@@ -33,6 +34,7 @@ Navigated navigate(const std::string& bag, const spec::ScenarioSpec& scenario,
   Navigated n;
   const BagNavigationCounts counts = navigateBag(bag, options, [&](const BagNavigationStep& s) {
     n.outputs.push_back(s.navigator.output());
+    n.odometry.push_back(s.odometry);
     n.records.push_back(io::navigatorRecordJson(
         s.navigator.output(), s.navigator.perception().result(), io::JsonLayout::kOneLine));
   });
@@ -79,6 +81,9 @@ TEST(BagNavigation, ATrialsOwnBagGivesItsCommandsAndSituationsFrameForFrame) {
   for (std::size_t k = 0; k < n.outputs.size(); ++k) {
     const nav::NavigatorOutput& out = n.outputs[k];
     const RecordedTrial::Frame& f = t.frames[k];
+    EXPECT_NEAR(n.odometry[k].x_m, f.odometry.x_m, 1e-15) << "frame " << k;
+    EXPECT_NEAR(n.odometry[k].y_m, f.odometry.y_m, 1e-15) << "frame " << k;
+    EXPECT_NEAR(n.odometry[k].yaw_rad, f.odometry.yaw_rad, 1e-15) << "frame " << k;
     EXPECT_EQ(nav::name(out.status), f.status) << "frame " << k;
     EXPECT_EQ(out.situationName(), f.situation) << "frame " << k;
     // The odometry's heading goes through a quaternion and back: a few ulps.
