@@ -8,6 +8,7 @@
 #   experiment <- casting, physics, spec, io, geometry, sensors, nav
 #   render     <- experiment and everything below   (OSMesa private)
 #   rosbag     <- experiment, io, nav                (librosbag private, C++17 inside)
+#   video      <- render and everything below        (FFmpeg private)
 find_package(Bullet REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(embree 3 REQUIRED)
@@ -24,6 +25,8 @@ add_subdirectory(experiment)
 add_subdirectory(render)
 # ROS bags of trials, for the CLI; nothing below depends on them.
 add_subdirectory(rosbag)
+# Trial videos, for the CLI, drawn by render.
+add_subdirectory(video)
 
 # Everything but the snapshots, for the CLI, the benchmarks and the tests.
 add_library(corridor_sim INTERFACE)

@@ -83,6 +83,9 @@ corridor_test(rosbag_tests
     sim/rosbag/bag_navigation_test.cpp
     sim/rosbag/trial_bag_test.cpp
   LIBS corridor_rosbag corridor_sim)
+corridor_test(video_tests
+  SOURCES sim/video/trial_video_test.cpp
+  LIBS corridor_video PkgConfig::CORRIDOR_FFMPEG)
 corridor_test(tools_tests
   SOURCES
     tools/arithmetic_class_test.cpp
@@ -90,7 +93,7 @@ corridor_test(tools_tests
     tools/navigate_cli_test.cpp
     tools/output_folder_cli_test.cpp
     tools/snapshot_cli_test.cpp
-    tools/study_bags_cli_test.cpp
+    tools/trial_replays_cli_test.cpp
     tools/study_progress_test.cpp
     tools/study_resume_test.cpp
     tools/validate_cli_test.cpp

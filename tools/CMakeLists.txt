@@ -10,14 +10,15 @@ add_executable(corridor-sim
   output_folder.cpp
   run_command.cpp
   snapshot_command.cpp
-  study_bags.cpp
+  study_replays.cpp
   study_command.cpp
   study_progress.cpp
   trial_selection.cpp
   validate_command.cpp
+  video_command.cpp
 )
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(corridor-sim PRIVATE corridor_sim corridor_render corridor_rosbag CLI11::CLI11 nlohmann_json::nlohmann_json corridor_warnings)
+target_link_libraries(corridor-sim PRIVATE corridor_sim corridor_render corridor_rosbag corridor_video CLI11::CLI11 nlohmann_json::nlohmann_json corridor_warnings)
 
 if(CORRIDOR_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

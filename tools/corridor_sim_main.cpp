@@ -16,6 +16,7 @@
 #include "tools/snapshot_command.h"
 #include "tools/study_command.h"
 #include "tools/validate_command.h"
+#include "tools/video_command.h"
 
 namespace tools = corridor::tools;
 
@@ -42,7 +43,8 @@ int main(int argc, char** argv) {
   const std::vector<tools::Subcommand> subcommands = {
       tools::addValidateCommand(app), tools::addDriveCommand(app), tools::addCaptureCommand(app),
       tools::addRunCommand(app),      tools::addStudyCommand(app), tools::addSnapshotCommand(app),
-      tools::addFramesCommand(app),   tools::addMergeCommand(app), tools::addNavigateCommand(app)};
+      tools::addFramesCommand(app),   tools::addMergeCommand(app), tools::addNavigateCommand(app),
+      tools::addVideoCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -28,7 +28,8 @@ struct NavigateOptions {
 
 /// Runs the navigator over the bag's depth frames and writes out_dir/nav.jsonl, one record per
 /// frame (see sim/io/navigator_record_json.h), and with bag_out a bag of its commands, local maps
-/// and markers with the odometry it used on /tf. Returns 0, or 2 for a bad input (a flag, a file, the bag: one line on `errors`).
+/// and markers with the odometry it used on /tf. Returns 0, or 2 for a bad input (a flag, a file,
+/// the bag: one line on `errors`).
 int navigateCommand(const NavigateOptions& options, std::ostream& out, std::ostream& errors);
 
 /// Adds `navigate BAG --out DIR [topics, frames, --scenario | --robot, mount, --bag-out]`.

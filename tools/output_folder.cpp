@@ -28,7 +28,8 @@ bool isResultName(std::string name) {
   if (name.ends_with(kPartial)) name.resize(name.size() - kPartial.size());
   const bool top_view = name.starts_with("top_") && name.ends_with(".png");
   const bool trial_bag = name.starts_with("bag_") && name.ends_with(".bag");
-  return top_view || trial_bag || kResultNames.count(name) != 0;
+  const bool trial_video = name.starts_with("video_") && name.ends_with(".mp4");
+  return top_view || trial_bag || trial_video || kResultNames.count(name) != 0;
 }
 
 // The result files in `dir`, sorted; none when it does not exist.
@@ -78,6 +79,28 @@ bool makeResultFolder(const std::string& dir, bool overwrite, std::ostream& erro
     }
   }
   return makeOutputFolder(dir, errors);
+}
+
+bool outputFileWritable(const std::string& what, const std::string& path, bool overwrite,
+                        std::ostream& errors) {
+  namespace fs = std::filesystem;
+  const fs::path file(path);
+  const fs::path parent = file.has_parent_path() ? file.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (fs::is_directory(file, ec)) {
+    errors << "corridor-sim: " << what << " " << path << ": is a folder, not a file\n";
+    return false;
+  }
+  if (!fs::is_directory(parent, ec)) {
+    errors << "corridor-sim: " << what << " " << path << ": no folder " << parent.string() << '\n';
+    return false;
+  }
+  if (fs::exists(file, ec) && !overwrite) {
+    errors << "corridor-sim: " << what << " " << path
+           << ": the file exists (--overwrite replaces it)\n";
+    return false;
+  }
+  return true;
 }
 
 }  // namespace corridor::tools

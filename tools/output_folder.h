@@ -19,4 +19,10 @@ bool makeOutputFolder(const std::string& dir, std::ostream& errors);
 /// them first instead, so that no file of an earlier run is left beside the new ones.
 bool makeResultFolder(const std::string& dir, bool overwrite, std::ostream& errors);
 
+/// Whether a subcommand may write the file a flag names (`what`, e.g. "run: --bag"): not a folder,
+/// in a folder that exists, and replacing a file only with `overwrite`. Refused, it writes one
+/// line naming the flag and the file to `errors` and returns false.
+bool outputFileWritable(const std::string& what, const std::string& path, bool overwrite,
+                        std::ostream& errors);
+
 }  // namespace corridor::tools

@@ -40,29 +40,6 @@ void printSummary(std::ostream& out, const sim::spec::ScenarioSpec& scenario,
       << r.mean_dropout_fraction << '\n';
 }
 
-// A bag goes to a file that is not a folder, in a folder that exists, and replaces a file only
-// when asked to.
-bool bagFileWritable(const std::string& path, bool overwrite, std::ostream& errors) {
-  namespace fs = std::filesystem;
-  const fs::path file(path);
-  const fs::path parent = file.has_parent_path() ? file.parent_path() : fs::path(".");
-  std::error_code ec;
-  if (fs::is_directory(file, ec)) {
-    errors << "corridor-sim: run: --bag " << path << ": is a folder, not a file\n";
-    return false;
-  }
-  if (!fs::is_directory(parent, ec)) {
-    errors << "corridor-sim: run: --bag " << path << ": no folder " << parent.string() << '\n';
-    return false;
-  }
-  if (fs::exists(file, ec) && !overwrite) {
-    errors << "corridor-sim: run: --bag " << path
-           << ": the file exists (--overwrite replaces it)\n";
-    return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 int runTrialCommand(const RunOptions& options, std::ostream& out, std::ostream& errors) {
@@ -72,7 +49,8 @@ int runTrialCommand(const RunOptions& options, std::ostream& out, std::ostream& 
   const sim::spec::ScenarioSpec& scenario = selection->scenario;
   if (!options.out_dir.empty() && !makeResultFolder(options.out_dir, options.overwrite, errors))
     return 2;
-  if (!options.bag_file.empty() && !bagFileWritable(options.bag_file, options.overwrite, errors))
+  if (!options.bag_file.empty() &&
+      !outputFileWritable("run: --bag", options.bag_file, options.overwrite, errors))
     return 2;
   sim::experiment::Trial trial(scenario, selection->seed, selection->condition, selection->index);
   const sim::experiment::TrialRecord* record = nullptr;

@@ -30,11 +30,13 @@
 #include "sim/render/gl_canvas.h"
 #include "sim/render/sweep_plot.h"
 #include "sim/render/trial_views.h"
+#include "sim/rosbag/trial_bag.h"
 #include "sim/spec/spec_error.h"
+#include "sim/video/trial_video.h"
 #include "tools/cli_flags.h"
 #include "tools/output_folder.h"
-#include "tools/study_bags.h"
 #include "tools/study_progress.h"
+#include "tools/study_replays.h"
 
 namespace corridor::tools {
 
@@ -225,6 +227,26 @@ std::vector<std::string> drawStudyPictures(const std::filesystem::path& dir,
   return lines;
 }
 
+// The trials --bags and --videos ask for, replayed into bag_*.bag and video_*.mp4.
+bool replayIntoFiles(const sim::spec::StudySpec& study,
+                     const std::vector<sim::experiment::TrialRecord>& records,
+                     const StudyOptions& options, const std::filesystem::path& dir,
+                     std::ostream& out, std::ostream& errors) {
+  const sim::rosbag::TrialBagOptions bag{.points_every = options.bag_points_every};
+  const TrialRecorder into_bag = [&bag](sim::experiment::Trial & trial,
+                                        const std::string& path) -> const auto& {
+    return sim::rosbag::runTrialIntoBag(trial, path, bag);
+  };
+  const TrialRecorder into_video =
+      [](sim::experiment::Trial & trial, const std::string& path) -> const auto& {
+    return sim::video::runTrialIntoVideo(trial, path);
+  };
+  return replayStudyTrials(study, records, replayChoice(options.bags), dir, "bag", "bag", "--bags",
+                           into_bag, out, errors) &&
+         replayStudyTrials(study, records, replayChoice(options.videos), dir, "video", "mp4",
+                           "--videos", into_video, out, errors);
+}
+
 }  // namespace
 
 int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream& errors) {
@@ -279,11 +301,8 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
   if (!p.study.sweep_axis.empty()) out << ", sweep.png";
   for (const auto& file : pictures) out << ", " << file;
   out << " in " << p.asked.out_dir << '\n';
-  if (!g_stop_requested.load() && options.bags != "none") {
-    const StudyBags which = options.bags == "all" ? StudyBags::kAll : StudyBags::kFailed;
-    if (!writeStudyBags(p.study, records, which, options.bag_points_every, dir, out, errors))
-      return 2;
-  }
+  if (!g_stop_requested.load() && !replayIntoFiles(p.study, records, options, dir, out, errors))
+    return 2;
   if (g_stop_requested.load()) {
     out << "stopped before the end: " << records.size() << " of "
         << records.size() + static_cast<std::size_t>(total) - fresh.size()
@@ -346,6 +365,12 @@ Subcommand addStudyCommand(CLI::App& app) {
       ->add_option("--bag-points-every", o.bag_points_every,
                    "each bag's point cloud every N-th frame, 0: none (default 10)")
       ->check(CLI::NonNegativeNumber);
+  command
+      ->add_option("--videos", o.videos,
+                   "replay these trials into MP4 videos (panel view, 10 fps) afterwards: none, "
+                   "failed or all")
+      ->check(CLI::IsMember({"none", "failed", "all"}))
+      ->capture_default_str();
   command
       ->add_option("--resume", o.resume_dir,
                    "finish a stopped study in its output folder (runs only the missing trials)")

@@ -21,6 +21,8 @@ struct StudyOptions {
   /// Which trials to replay into ROS bags afterwards: "none", "failed" or "all".
   std::string bags = "none";
   int bag_points_every = 10;  ///< each bag's point cloud every n-th frame; 0: none
+  /// Which trials to replay into MP4 videos (the panel view at 10 fps): "none", "failed", "all".
+  std::string videos = "none";
   /// Whether `errors` is a terminal: one progress line kept up to date, else one line per trial.
   bool progress_on_terminal = false;
 };
@@ -30,7 +32,8 @@ struct StudyOptions {
 /// trials.jsonl, summary.csv, report.md, study.json (what merge and resume need), timing.json
 /// (wall-clock times, kept apart so that equal seeds give equal bytes elsewhere) and
 /// top_<condition>.png, one top view per condition linked from report.md, and with `bags` the
-/// chosen trials replayed into bag_<condition>_<index>.bag (see writeStudyBags). Returns 0, or 2
+/// chosen trials replayed into bag_<condition>_<index>.bag, with `videos` into
+/// video_<condition>_<index>.mp4 (see replayStudyTrials). Returns 0, or 2
 /// for a bad input or when the top views cannot be drawn (one line on `errors`; the results are
 /// still written, the report without pictures).
 int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream& errors);
@@ -43,7 +46,7 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
 int runMergeCommand(const std::vector<std::string>& shard_dirs, const std::string& out_dir,
                     bool overwrite, std::ostream& out, std::ostream& errors);
 
-/// Adds `study STUDY --out DIR [--threads --shard --trials --overwrite --bags]` and its
+/// Adds `study STUDY --out DIR [--threads --shard --trials --overwrite --bags --videos]` and its
 /// `study --resume DIR` to `app`.
 Subcommand addStudyCommand(CLI::App& app);
 

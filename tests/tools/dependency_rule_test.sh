@@ -25,6 +25,7 @@ allowed=(
   "sim/experiment:sim/casting sim/physics sim/spec sim/io sim/geometry sensors nav"
   "sim/render:sim/experiment sim/casting sim/physics sim/spec sim/io sim/geometry sensors nav"
   "sim/rosbag:sim/experiment sim/io nav"
+  "sim/video:sim/render sim/experiment sim/casting sim/physics sim/spec sim/io sim/geometry sensors nav"
 )
 for line in "${allowed[@]}"; do
   folder=${line%%:*}
@@ -51,7 +52,10 @@ report "GL and OSMesa only in sim/render/ sources" \
 report "ROS headers only in sim/rosbag/ C++17 sources and its private ros_time.h" \
   "$(grep -rnE '#include *[<"](rosbag|ros|sensor_msgs|nav_msgs|geometry_msgs|tf2_msgs|visualization_msgs|std_msgs)/' nav sensors sim tools |
     grep -vE '^sim/rosbag/(bag_[a-z_]+\.cpp|ros_time\.h):')"
+report "FFmpeg only in sim/video/ sources" \
+  "$(grep -rnE '#include *[<"]lib(avcodec|avformat|avutil|swscale)/' nav sensors sim tools |
+    grep -vE '^sim/video/[a-z_]+\.cpp:')"
 if [ "$status" -eq 0 ]; then
-  echo "every folder includes only what its line allows; Bullet, yaml-cpp, Embree, GL and ROS stay private"
+  echo "every folder includes only what its line allows; Bullet, yaml-cpp, Embree, GL, ROS and FFmpeg stay private"
 fi
 exit "$status"

@@ -1,5 +1,6 @@
-// `study --bags`: the failed trials (or all) replayed into bags that hold the trials the study
-// judged, named by condition and index, and replaced with the study's other results.
+// `study --bags` and `--videos`, and `video`: the failed trials (or all) replayed into bags that
+// hold the trials the study judged, named by condition and index, and replaced with the study's
+// other results.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -12,7 +13,7 @@
 namespace corridor::testing {
 namespace {
 
-class StudyBagsCli : public ScratchFolderTest {
+class TrialReplaysCli : public ScratchFolderTest {
  protected:
   void SetUp() override {
     ScratchFolderTest::SetUp();
@@ -32,7 +33,7 @@ class StudyBagsCli : public ScratchFolderTest {
   std::string study_;
 };
 
-TEST_F(StudyBagsCli, FailedTrialsAreReplayedIntoBagsNamedByConditionAndIndex) {
+TEST_F(TrialReplaysCli, FailedTrialsAreReplayedIntoBagsNamedByConditionAndIndex) {
   const auto out = dir_ / "out";
   const CliResult r =
       runCli("study " + study_ + " --threads 2 --bags failed --out " + out.string());
@@ -51,7 +52,28 @@ TEST_F(StudyBagsCli, FailedTrialsAreReplayedIntoBagsNamedByConditionAndIndex) {
   EXPECT_TRUE(bagsIn(out).empty());
 }
 
-TEST_F(StudyBagsCli, NoBagsWhenEveryTrialSucceededAndOnlyFailedAreAsked) {
+TEST_F(TrialReplaysCli, FailedTrialsAreReplayedIntoVideosBesideTheBags) {
+  const auto out = dir_ / "out";
+  const CliResult r =
+      runCli("study " + study_ + " --threads 2 --bags all --videos failed --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* name : {"bag_night-one_0.bag", "video_night-one_0.mp4", "video_night-one_1.mp4"})
+    EXPECT_GT(std::filesystem::file_size(out / name), 1000u) << name;
+}
+
+TEST_F(TrialReplaysCli, AVideoOfOneTrialEndsWithItsOutcome) {
+  const std::string video = (dir_ / "trial.mp4").string();
+  const CliResult r =
+      runCli("video " + (dir_ / "short.yaml").string() + " --view chase --fps 5 --out " + video);
+  EXPECT_EQ(r.status, 1) << r.output;  // a timeout is a failed trial
+  EXPECT_NE(r.output.find("wrote " + video + ": timeout at 1.00 s, chase view at 5 fps"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("video: 1.0 s of at most 1.0 s simulated"), std::string::npos)
+      << r.output;
+}
+
+TEST_F(TrialReplaysCli, NoBagsWhenEveryTrialSucceededAndOnlyFailedAreAsked) {
   write("long.yaml", shortNightScenarioYaml("60"));
   const std::string study = write("ok.yaml",
                                   "name: ok\nscenario: long.yaml\ntrials: 1\nseed: 3\n"
