@@ -70,7 +70,7 @@ corridor_test(sim_tests
   LIBS corridor_sim)
 corridor_test(render_tests
   SOURCES
-    sim/render/bitmap_font_test.cpp
+    sim/render/text_test.cpp
     sim/render/chase_view_test.cpp
     sim/render/condition_view_test.cpp
     sim/render/frame_export_test.cpp

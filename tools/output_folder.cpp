@@ -20,7 +20,8 @@ const std::set<std::string> kResultNames = {"trials.jsonl",   "trials.journal.js
                                             "chase.png",      "depth.png",
                                             "preview.png",    "cloud.pcd",
                                             "stats.txt",      "panel.png",
-                                            "nav.json",       "nav.jsonl"};
+                                            "nav.json",       "nav.jsonl",
+                                            "sweep.svg",      "sweep.pdf"};
 
 bool isResultName(std::string name) {
   // writeFileAtomically's NAME.partial, left behind by a crash, is that result cut short.

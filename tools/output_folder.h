@@ -11,7 +11,7 @@ bool makeOutputFolder(const std::string& dir, std::ostream& errors);
 
 /// Creates the --out folder of a subcommand that writes results (study, merge, run, frames,
 /// capture), refusing one that already holds results: a file named as any subcommand names its
-/// output (trials.jsonl, summary.csv, report.md, study.json, timing.json, sweep.png, top_*.png,
+/// output (trials.jsonl, summary.csv, report.md, study.json, timing.json, sweep.png, sweep.svg, sweep.pdf, top_*.png,
 /// bag_*.bag, trial.json, trajectory.csv, top.png, chase.png, depth.png, preview.png, cloud.pcd,
 /// stats.txt, panel.png, nav.json, nav.jsonl, the study's journal, or one of these cut short as
 /// NAME.partial). Other files do not count and are never touched. Refused, it writes one line

@@ -211,9 +211,11 @@ std::vector<std::string> drawStudyPictures(const std::filesystem::path& dir,
       sim::render::sweepPoints(sim::experiment::summariseStudy(description, records));
   const bool plot = !description.sweep_axis.empty() && !points.empty();
   if (plot) {
-    sim::render::drawSweepPlot(points, description.name + ": success rate", description.sweep_axis)
-        .writePng((dir / "sweep.png").string());
+    sim::render::writeSweepPlot(points, description.name + ": success rate",
+                                description.sweep_axis, (dir / "sweep").string());
     lines.push_back("![success rate against " + description.sweep_axis + "](sweep.png)");
+    lines.push_back("");
+    lines.push_back("The plot for a paper: [sweep.pdf](sweep.pdf), [sweep.svg](sweep.svg).");
   }
   if (study == nullptr) return lines;
   try {
@@ -298,7 +300,7 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
   for (const auto& r : records) successes += r.outcome == sim::experiment::TrialOutcome::kSuccess;
   out << p.study.name << ": " << successes << " of " << records.size() << " trials succeeded\n";
   out << "wrote trials.jsonl, summary.csv, report.md, study.json, timing.json";
-  if (!p.study.sweep_axis.empty()) out << ", sweep.png";
+  if (!p.study.sweep_axis.empty()) out << ", sweep.png, sweep.svg, sweep.pdf";
   for (const auto& file : pictures) out << ", " << file;
   out << " in " << p.asked.out_dir << '\n';
   if (!g_stop_requested.load() && !replayIntoFiles(p.study, records, options, dir, out, errors))

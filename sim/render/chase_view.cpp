@@ -4,8 +4,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "sim/render/bitmap_font.h"
 #include "sim/render/palette.h"
+#include "sim/render/text.h"
 
 namespace corridor::sim::render {
 

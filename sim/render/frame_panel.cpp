@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/render/bitmap_font.h"
 #include "sim/render/palette.h"
+#include "sim/render/text.h"
 
 namespace corridor::sim::render {
 

@@ -1,11 +1,16 @@
 #include "sim/render/sweep_plot.h"
 
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <memory>
 #include <stdexcept>
 
-#include "sim/render/bitmap_font.h"
+#include "sim/render/cairo_typeface.h"
+#include "sim/render/text.h"
 
 namespace corridor::sim::render {
 
@@ -49,7 +54,60 @@ std::string tickLabel(double value, double step) {
   return buffer;
 }
 
-int round(double v) { return static_cast<int>(std::lround(v)); }
+constexpr double kLabelGap = 10.0;     // from a dot's centre to its label's near edge
+constexpr double kLabelSpacing = 4.0;  // kept between a label and anything else
+
+std::string countLabel(const SweepPoint& p) {
+  return std::to_string(p.successes) + "/" + std::to_string(p.trials);
+}
+
+// A label's box with its top-left corner at (x, y).
+LabelBox boxAt(double x, double y, const std::string& text) {
+  return {x, y, x + textWidth(text, kScale), y + kGlyphHeight * kScale};
+}
+
+// Places that a label may take beside its dot, best first: below a high rate and above a low one
+// (away from the bar's far end), right then left, then stepping further away vertically.
+std::vector<LabelBox> candidates(const SweepPoint& p, const SweepPlotFrame& f) {
+  const std::string text = countLabel(p);
+  const double x = f.px(p.x), y = f.py(p.rate);
+  const double w = textWidth(text, kScale), h = kGlyphHeight * kScale;
+  const double below = y + 8.0, above = y - 8.0 - h;
+  const bool prefer_below = p.rate > 0.5;
+  std::vector<LabelBox> boxes;
+  for (int step = 0; step <= 12; ++step) {
+    const double away = step * (h + kLabelSpacing);
+    for (const double top :
+         {prefer_below ? below + away : above - away, prefer_below ? above - away : below + away}) {
+      boxes.push_back(boxAt(x + kLabelGap, top, text));
+      boxes.push_back(boxAt(x - kLabelGap - w, top, text));
+    }
+  }
+  return boxes;
+}
+
+// What a label must keep clear of: every dot and every interval bar with its caps.
+std::vector<LabelBox> marks(const std::vector<SweepPoint>& points, const SweepPlotFrame& f) {
+  std::vector<LabelBox> boxes;
+  for (const auto& p : points) {
+    const double x = f.px(p.x);
+    boxes.push_back({x - 7.0, f.py(p.rate) - 7.0, x + 7.0, f.py(p.rate) + 7.0});
+    boxes.push_back({x - 8.0, f.py(p.high) - 2.0, x + 8.0, f.py(p.low) + 2.0});
+  }
+  return boxes;
+}
+
+bool clearOf(const LabelBox& box, const std::vector<LabelBox>& others) {
+  for (const auto& other : others) {
+    if (box.intersects(other, kLabelSpacing)) return false;
+  }
+  return true;
+}
+
+bool insidePlot(const LabelBox& b, const SweepPlotFrame& f) {
+  return b.left >= f.left + 2 && b.right <= f.right - 2 && b.top >= f.top + 2 &&
+         b.bottom <= f.bottom - 2;
+}
 
 }  // namespace
 
@@ -70,6 +128,34 @@ double SweepPlotFrame::px(double x) const {
 }
 
 double SweepPlotFrame::py(double rate) const { return bottom - rate * (bottom - top); }
+
+bool LabelBox::intersects(const LabelBox& other, double margin) const {
+  return left < other.right + margin && other.left < right + margin &&
+         top < other.bottom + margin && other.top < bottom + margin;
+}
+
+std::vector<LabelBox> sweepLabelBoxes(const std::vector<SweepPoint>& points,
+                                      const SweepPlotFrame& frame) {
+  const std::vector<LabelBox> obstacles = marks(points, frame);
+  std::vector<LabelBox> placed;
+  for (const auto& p : points) {
+    const std::vector<LabelBox> options = candidates(p, frame);
+    // First choice: next to the dot (the first two steps) and clear of every label, dot and bar;
+    // else the nearest place clear of the labels (crossing a neighbour's bar rather than
+    // wandering off); the plot area holds both.
+    constexpr std::size_t kNearPlaces = 8;  // two steps of four places
+    const LabelBox* chosen = nullptr;
+    for (std::size_t k = 0; k < std::min(kNearPlaces, options.size()) && chosen == nullptr; ++k) {
+      const LabelBox& box = options[k];
+      if (insidePlot(box, frame) && clearOf(box, placed) && clearOf(box, obstacles)) chosen = &box;
+    }
+    for (const auto& box : options) {
+      if (chosen == nullptr && insidePlot(box, frame) && clearOf(box, placed)) chosen = &box;
+    }
+    placed.push_back(chosen != nullptr ? *chosen : options.front());
+  }
+  return placed;
+}
 
 SweepPlotFrame sweepPlotFrame(const std::vector<SweepPoint>& points, int width, int height) {
   if (points.empty()) throw std::invalid_argument("a sweep plot needs at least one point");
@@ -102,65 +188,149 @@ SweepPlotFrame sweepPlotFrame(const std::vector<SweepPoint>& points, int width, 
   return f;
 }
 
-RgbImage drawSweepPlot(const std::vector<SweepPoint>& points, const std::string& title,
-                       const std::string& x_label, int width, int height) {
-  const SweepPlotFrame f = sweepPlotFrame(points, width, height);
-  RgbImage image(width, height, kBackground);
-  const int glyph_h = kGlyphHeight * kScale;
+namespace {
 
-  // Horizontal grid and y ticks every 0.2 of rate.
+struct CairoDeleter {
+  void operator()(cairo_t* cr) const { cairo_destroy(cr); }
+  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
+};
+using Context = std::unique_ptr<cairo_t, CairoDeleter>;
+using Surface = std::unique_ptr<cairo_surface_t, CairoDeleter>;
+
+void setColour(cairo_t* cr, Rgb c) {
+  cairo_set_source_rgb(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0);
+}
+
+void line(cairo_t* cr, double x0, double y0, double x1, double y1, Rgb colour, double width) {
+  setColour(cr, colour);
+  cairo_set_line_width(cr, width);
+  cairo_move_to(cr, x0, y0);
+  cairo_line_to(cr, x1, y1);
+  cairo_stroke(cr);
+}
+
+// `text` with its capitals' top-left at (x, y), as drawText places it.
+void words(cairo_t* cr, double x, double y, const std::string& text, Rgb colour) {
+  useTypeface(cr, kEmPx * kScale);
+  setColour(cr, colour);
+  cairo_move_to(cr, x, y + 7.0 * kScale);
+  cairo_show_text(cr, validUtf8(text).c_str());
+}
+
+void paintAxes(cairo_t* cr, const SweepPlotFrame& f) {
   for (int k = 0; k <= 5; ++k) {
-    const double rate = 0.2 * k;
-    const int y = round(f.py(rate));
-    if (k > 0 && k < 5) image.drawLine(f.left, y, f.right, y, kGrid);
-    image.drawLine(f.left - 6, y, f.left, y, kInk);
-    const std::string label = tickLabel(rate, 0.2);
-    drawText(image, f.left - 10 - textWidth(label, kScale), y - glyph_h / 2, label, kInk, kScale);
+    const double y = std::round(f.py(0.2 * k)) + 0.5;  // on pixel centres: crisp 1 px lines
+    if (k > 0 && k < 5) line(cr, f.left, y, f.right, y, kGrid, 1.0);
+    line(cr, f.left - 6, y, f.left, y, kInk, 1.0);
+    const std::string label = tickLabel(0.2 * k, 0.2);
+    words(cr, f.left - 10 - textWidth(label, kScale), y - kGlyphHeight * kScale / 2.0, label, kInk);
   }
-  // x ticks on multiples of the step inside the range.
   for (double k = std::ceil(f.x_min / f.x_tick - 1e-9); k * f.x_tick <= f.x_max + 1e-9; k += 1) {
-    const double value = k * f.x_tick;
-    const int x = round(f.px(value));
-    image.drawLine(x, f.bottom, x, f.bottom + 6, kInk);
-    const std::string label = tickLabel(value, f.x_tick);
-    drawText(image, x - textWidth(label, kScale) / 2, f.bottom + 12, label, kInk, kScale);
+    const double x = std::round(f.px(k * f.x_tick)) + 0.5;
+    line(cr, x, f.bottom, x, f.bottom + 6, kInk, 1.0);
+    const std::string label = tickLabel(k * f.x_tick, f.x_tick);
+    words(cr, x - textWidth(label, kScale) / 2.0, f.bottom + 12, label, kInk);
   }
+  setColour(cr, kInk);
+  cairo_set_line_width(cr, 1.0);
+  cairo_rectangle(cr, f.left + 0.5, f.top + 0.5, f.right - f.left, f.bottom - f.top);
+  cairo_stroke(cr);
+}
 
-  // The axes box under the data, so that a rate of 0 or 1 shows its dot on the edge.
-  image.drawLine(f.left, f.top, f.right, f.top, kInk);
-  image.drawLine(f.left, f.bottom, f.right, f.bottom, kInk);
-  image.drawLine(f.left, f.top, f.left, f.bottom, kInk);
-  image.drawLine(f.right, f.top, f.right, f.bottom, kInk);
-  // The data: joining line first, so bars and dots stay on top of it.
+void paintData(cairo_t* cr, const std::vector<SweepPoint>& points, const SweepPlotFrame& f) {
   for (std::size_t i = 1; i < points.size(); ++i) {
-    image.drawLine(f.px(points[i - 1].x), f.py(points[i - 1].rate), f.px(points[i].x),
-                   f.py(points[i].rate), kJoin, 2.0);
+    line(cr, f.px(points[i - 1].x), f.py(points[i - 1].rate), f.px(points[i].x),
+         f.py(points[i].rate), kJoin, 2.0);
   }
   for (const auto& p : points) {
     const double x = f.px(p.x);
-    image.drawLine(x, f.py(p.low), x, f.py(p.high), kInterval, 3.0);
-    image.drawLine(x - 7, f.py(p.low), x + 7, f.py(p.low), kInterval, 3.0);
-    image.drawLine(x - 7, f.py(p.high), x + 7, f.py(p.high), kInterval, 3.0);
-    image.disc(x, f.py(p.rate), 6.5, kRate);
-    const std::string count = std::to_string(p.successes) + "/" + std::to_string(p.trials);
-    // Beside the dot, clear of the bar's caps and of the plot's edges: under it for a high rate,
-    // over it for a low one; left of it near the right edge.
-    int label_x = round(x) + 10;
-    if (label_x + textWidth(count, kScale) > f.right - 2)
-      label_x = round(x) - 10 - textWidth(count, kScale);
-    const int dot_y = round(f.py(p.rate));
-    drawText(image, label_x, p.rate > 0.5 ? dot_y + 8 : dot_y - 8 - glyph_h, count, kInk, kScale);
+    line(cr, x, f.py(p.low), x, f.py(p.high), kInterval, 3.0);
+    line(cr, x - 7, f.py(p.low), x + 7, f.py(p.low), kInterval, 3.0);
+    line(cr, x - 7, f.py(p.high), x + 7, f.py(p.high), kInterval, 3.0);
+    setColour(cr, kRate);
+    cairo_arc(cr, x, f.py(p.rate), 6.5, 0.0, 2.0 * M_PI);
+    cairo_fill(cr);
   }
+  const std::vector<LabelBox> labels = sweepLabelBoxes(points, f);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    words(cr, labels[i].left, labels[i].top, countLabel(points[i]), kInk);
+  }
+}
 
-  // The words.
-  drawText(image, (width - textWidth(title, kScale)) / 2, 14, title, kInk, kScale);
+// The whole plot in pixel units on any Cairo surface: the PNG's, the SVG's and the PDF's.
+void paintSweepPlot(cairo_t* cr, const std::vector<SweepPoint>& points, const std::string& title,
+                    const std::string& x_label, const SweepPlotFrame& f, int width) {
+  setColour(cr, kBackground);
+  cairo_paint(cr);
+  paintAxes(cr, f);
+  paintData(cr, points, f);
+  const double glyph_h = kGlyphHeight * kScale;
+  words(cr, (width - textWidth(title, kScale)) / 2.0, 14, title, kInk);
   const std::string legend = "dot: success rate (successes/trials)   bar: Wilson 95 % interval";
-  drawText(image, (width - textWidth(legend, kScale)) / 2, 14 + 2 * glyph_h - 4, legend, kInterval,
-           kScale);
-  drawText(image, f.left - 60, f.top - glyph_h - 20, "success rate", kInk, kScale);
-  drawText(image, (f.left + f.right - textWidth(x_label, kScale)) / 2, f.bottom + 16 + glyph_h + 12,
-           x_label, kInk, kScale);
+  words(cr, (width - textWidth(legend, kScale)) / 2.0, 14 + 2 * glyph_h - 4, legend, kInterval);
+  words(cr, f.left - 60, f.top - glyph_h - 20, "success rate", kInk);
+  words(cr, (f.left + f.right - textWidth(x_label, kScale)) / 2.0, f.bottom + 16 + glyph_h + 12,
+        x_label, kInk);
+}
+
+// Cairo's 32-bit pixels (0xXXRRGGBB in native order) as RGB.
+RgbImage rgbOf(cairo_surface_t* surface, int width, int height) {
+  cairo_surface_flush(surface);
+  const unsigned char* data = cairo_image_surface_get_data(surface);
+  const int stride = cairo_image_surface_get_stride(surface);
+  RgbImage image(width, height);
+  for (int y = 0; y < height; ++y) {
+    const auto* row =
+        reinterpret_cast<const std::uint32_t*>(data + static_cast<std::size_t>(y) * stride);
+    for (int x = 0; x < width; ++x) {
+      const std::uint32_t v = row[x];
+      image.setPixel(x, y,
+                     {static_cast<std::uint8_t>(v >> 16), static_cast<std::uint8_t>(v >> 8),
+                      static_cast<std::uint8_t>(v)});
+    }
+  }
   return image;
+}
+
+// Paints the plot onto a vector surface made by `create` at `path` (written beside, then renamed).
+template <class Create>
+void writeVector(const std::string& path, Create create, const std::vector<SweepPoint>& points,
+                 const std::string& title, const std::string& x_label, const SweepPlotFrame& f,
+                 int width, int height) {
+  const std::string partial = path + ".partial";
+  Surface surface(create(partial.c_str(), width, height));
+  {
+    Context cr(cairo_create(surface.get()));
+    paintSweepPlot(cr.get(), points, title, x_label, f, width);
+  }
+  cairo_surface_finish(surface.get());
+  if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
+    std::filesystem::remove(partial);
+    throw std::runtime_error(path + ": cannot write the plot: " +
+                             cairo_status_to_string(cairo_surface_status(surface.get())));
+  }
+  std::filesystem::rename(partial, path);
+}
+
+}  // namespace
+
+RgbImage drawSweepPlot(const std::vector<SweepPoint>& points, const std::string& title,
+                       const std::string& x_label, int width, int height) {
+  const SweepPlotFrame f = sweepPlotFrame(points, width, height);
+  Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height));
+  {
+    Context cr(cairo_create(surface.get()));
+    paintSweepPlot(cr.get(), points, title, x_label, f, width);
+  }
+  return rgbOf(surface.get(), width, height);
+}
+
+void writeSweepPlot(const std::vector<SweepPoint>& points, const std::string& title,
+                    const std::string& x_label, const std::string& stem, int width, int height) {
+  const SweepPlotFrame f = sweepPlotFrame(points, width, height);
+  drawSweepPlot(points, title, x_label, width, height).writePng(stem + ".png");
+  writeVector(stem + ".svg", cairo_svg_surface_create, points, title, x_label, f, width, height);
+  writeVector(stem + ".pdf", cairo_pdf_surface_create, points, title, x_label, f, width, height);
 }
 
 }  // namespace corridor::sim::render

@@ -47,12 +47,35 @@ struct SweepPlotFrame {
 [[nodiscard]] SweepPlotFrame sweepPlotFrame(const std::vector<SweepPoint>& points, int width,
                                             int height);
 
-/// Draws success rate against the sweep axis: a white image with `title` on top, axes with ticks
-/// and tick labels, `x_label` under the x axis, and per point a dot at its rate, a vertical bar
-/// with caps over its Wilson interval and its count ("7/10") beside it; consecutive rates are
-/// joined by a thin line. Throws as sweepPlotFrame does.
+/// A label's rectangle in pixels.
+struct LabelBox {
+  double left = 0.0;
+  double top = 0.0;
+  double right = 0.0;
+  double bottom = 0.0;
+  /// Whether the two rectangles, each grown by `margin`, share any area.
+  [[nodiscard]] bool intersects(const LabelBox& other, double margin = 0.0) const;
+};
+
+/// Where the plot writes each point's count ("7/10"), in the points' order: beside its dot, inside
+/// the plot area, never on another label, and clear of every dot and interval bar where any place
+/// near the dot is (it tries both sides, then further above and below).
+[[nodiscard]] std::vector<LabelBox> sweepLabelBoxes(const std::vector<SweepPoint>& points,
+                                                    const SweepPlotFrame& frame);
+
+/// Draws success rate against the sweep axis with Cairo: a white image with `title` on top, a
+/// legend, axes with ticks and tick labels, `x_label` under the x axis, and per point a dot at its
+/// rate, a vertical bar with caps over its Wilson interval and its count where sweepLabelBoxes
+/// puts it; consecutive rates are joined by a thin line. Throws as sweepPlotFrame does.
 [[nodiscard]] RgbImage drawSweepPlot(const std::vector<SweepPoint>& points,
                                      const std::string& title, const std::string& x_label,
                                      int width = 960, int height = 600);
+
+/// The same plot as `stem`.png, `stem`.svg and `stem`.pdf (vector, 1 px = 1 pt, the font
+/// embedded), each written beside its name and renamed. Throws std::invalid_argument as
+/// sweepPlotFrame does, std::runtime_error naming a file that cannot be written.
+void writeSweepPlot(const std::vector<SweepPoint>& points, const std::string& title,
+                    const std::string& x_label, const std::string& stem, int width = 960,
+                    int height = 600);
 
 }  // namespace corridor::sim::render

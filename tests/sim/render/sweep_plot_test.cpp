@@ -3,7 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <set>
 #include <stdexcept>
 #include <vector>
 
@@ -101,6 +106,70 @@ TEST(SweepPlot, DrawsEachRateAsADotAndItsWilsonIntervalAsABar) {
     for (int x = 0; x < image.width() && !title_ink; ++x) title_ink = image.pixel(x, y) != kWhite;
   }
   EXPECT_TRUE(title_ink);
+}
+
+// Eleven points one unit apart with rates that crowd their labels together (the sun sweep's
+// 10/10 at 0 and 2.5 W/m^2 once drew over each other).
+std::vector<SweepPoint> crowdedPoints() {
+  std::vector<SweepPoint> points;
+  const int successes[] = {10, 10, 9, 10, 8, 9, 3, 2, 3, 1, 0};
+  for (int k = 0; k <= 10; ++k) points.push_back(point(k, successes[k], 10));
+  return points;
+}
+
+TEST(SweepPlot, NoTwoCountLabelsShareAPixel) {
+  const std::vector<SweepPoint> points = crowdedPoints();
+  const SweepPlotFrame f = sweepPlotFrame(points, 960, 600);
+  const std::vector<LabelBox> labels = sweepLabelBoxes(points, f);
+  ASSERT_EQ(labels.size(), points.size());
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    EXPECT_GE(labels[i].left, f.left) << i;
+    EXPECT_LE(labels[i].right, f.right) << i;
+    EXPECT_GE(labels[i].top, f.top) << i;
+    EXPECT_LE(labels[i].bottom, f.bottom) << i;
+    for (std::size_t j = i + 1; j < labels.size(); ++j) {
+      EXPECT_FALSE(labels[i].intersects(labels[j])) << i << " and " << j;
+    }
+    // Beside its own dot: within a few label heights of it.
+    const double dot_y = f.py(points[i].rate);
+    EXPECT_LT(std::min(std::abs(labels[i].top - dot_y), std::abs(labels[i].bottom - dot_y)), 120.0);
+  }
+}
+
+TEST(SweepPlot, LabelBoxesKnowWhenTheyMeet) {
+  const LabelBox a{0, 0, 10, 10};
+  EXPECT_TRUE(a.intersects({5, 5, 15, 15}));
+  EXPECT_FALSE(a.intersects({10, 0, 20, 10}));      // touching edges share no area
+  EXPECT_TRUE(a.intersects({12, 0, 20, 10}, 3.0));  // but not the margin
+  EXPECT_FALSE(a.intersects({0, 11, 10, 20}));
+}
+
+TEST(SweepPlot, IsWrittenAsPngSvgAndPdfThatTheirToolsRead) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("corridor_sweep_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string stem = (dir / "sweep").string();
+  writeSweepPlot(crowdedPoints(), "sun sweep: success rate", "sun irradiance, W/m\u00b2", stem);
+  const std::string quiet = " > /dev/null 2>&1";
+  EXPECT_EQ(std::system(("xmllint --noout " + stem + ".svg" + quiet).c_str()), 0);
+  EXPECT_EQ(std::system(("pdfinfo " + stem + ".pdf" + quiet).c_str()), 0);
+  // The PDF embeds its font and is one page of 960 x 600 pt.
+  EXPECT_EQ(std::system(("pdffonts " + stem + ".pdf | grep -q DejaVuSans").c_str()), 0);
+  EXPECT_EQ(std::system(("pdfinfo " + stem + ".pdf | grep -q '960 x 600 pts'").c_str()), 0);
+  // The PNG's words are anti-aliased: many grey levels, not a bitmap font's two.
+  const RgbImage png = readRgbPng(stem + ".png");
+  std::set<int> greys;
+  for (int y = 0; y < 60; ++y) {  // the title and the legend
+    for (int x = 0; x < png.width(); ++x) {
+      const Rgb p = png.pixel(x, y);
+      if (p.r == p.g && p.g == p.b && p.r > 40 && p.r < 215) greys.insert(p.r);
+    }
+  }
+  EXPECT_GE(greys.size(), 20u);
+  for (const char* extension : {".png", ".svg", ".pdf"}) {
+    EXPECT_FALSE(std::filesystem::exists(stem + extension + ".partial")) << extension;
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(SweepPlot, RefusesNoPointsNonFiniteValuesAndTinyImages) {

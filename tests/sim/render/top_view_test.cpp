@@ -121,7 +121,8 @@ TEST_F(TopViewTest, AFailuresCaptionIsWrittenBesideItsCross) {
     for (int x = 0; x < kWidth; ++x) {
       if (captioned.pixel(x, y) == bare.pixel(x, y)) continue;
       if (x <= cross.x() || y >= cross.y()) ++elsewhere;
-      if (captioned.pixel(x, y) == palette::kText) ++text;
+      // Glyph pixels, anti-aliased: neither the picture nor the label's background.
+      if (captioned.pixel(x, y) != palette::kTextBackground) ++text;
     }
   }
   EXPECT_GT(text, 20);
