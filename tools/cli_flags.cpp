@@ -57,4 +57,11 @@ void addTrialChoiceFlags(CLI::App& command, std::string& scenario_file, std::str
 
 bool stderrIsTerminal() { return isatty(STDERR_FILENO) != 0; }
 
+void addBagPointsFlag(CLI::App& command, int& points_every) {
+  command
+      .add_option("--bag-points-every", points_every,
+                  "a bag's point cloud every N-th frame, 0: none (default 10)")
+      ->check(CLI::NonNegativeNumber);
+}
+
 }  // namespace corridor::tools

@@ -32,6 +32,10 @@ const CLI::Validator& wholeSeed();
 /// all say the same rule.
 void addOverwriteFlag(CLI::App& command, bool& overwrite);
 
+/// Adds `--bag-points-every N` (a bag's point cloud every N-th frame, 0: none), one help text for
+/// run and study.
+void addBagPointsFlag(CLI::App& command, int& points_every);
+
 /// The seed of the trial a subcommand is to run, when `--seed` was given.
 struct TrialChoice {
   std::uint64_t seed = 0;

@@ -11,12 +11,13 @@ bool makeOutputFolder(const std::string& dir, std::ostream& errors);
 
 /// Creates the --out folder of a subcommand that writes results (study, merge, run, frames,
 /// capture), refusing one that already holds results: a file named as any subcommand names its
-/// output (trials.jsonl, summary.csv, report.md, study.json, timing.json, sweep.png, sweep.svg, sweep.pdf, top_*.png,
-/// bag_*.bag, trial.json, trajectory.csv, top.png, chase.png, depth.png, preview.png, cloud.pcd,
-/// stats.txt, panel.png, nav.json, nav.jsonl, the study's journal, or one of these cut short as
-/// NAME.partial). Other files do not count and are never touched. Refused, it writes one line
-/// naming the folder and those files to `errors` and returns false; with `overwrite` it removes
-/// them first instead, so that no file of an earlier run is left beside the new ones.
+/// output (trials.jsonl, summary.csv, report.md, study.json, timing.json, sweep.png, sweep.svg,
+/// sweep.pdf, top_*.png, bag_*.bag, trial.json, trajectory.csv, top.png, chase.png, depth.png,
+/// preview.png, cloud.pcd, stats.txt, panel.png, nav.json, nav.jsonl, the study's journal, or one
+/// of these cut short as NAME.partial). Other files do not count and are never touched. Refused, it
+/// writes one line naming the folder and those files to `errors` and returns false; with
+/// `overwrite` it removes them first instead, so that no file of an earlier run is left beside the
+/// new ones.
 bool makeResultFolder(const std::string& dir, bool overwrite, std::ostream& errors);
 
 /// Whether a subcommand may write the file a flag names (`what`, e.g. "run: --bag"): not a folder,

@@ -119,10 +119,7 @@ Subcommand addRunCommand(CLI::App& app) {
   addOverwriteFlag(*command, o.overwrite);
   command->add_flag("--json", o.json, "print the trial's trials.jsonl object");
   command->add_option("--bag", o.bag_file, "write the trial as a ROS 1 bag (docs/rosbags.md)");
-  command
-      ->add_option("--bag-points-every", o.bag_points_every,
-                   "the bag's point cloud every N-th frame, 0: none (default 10)")
-      ->check(CLI::NonNegativeNumber);
+  addBagPointsFlag(*command, o.bag_points_every);
   command
       ->add_option("--bag-depth", o.bag_depth,
                    "the bag's depth image: 16UC1 (mm, as the openni drivers) or 32FC1 (m)")

@@ -211,8 +211,8 @@ std::vector<std::string> drawStudyPictures(const std::filesystem::path& dir,
       sim::render::sweepPoints(sim::experiment::summariseStudy(description, records));
   const bool plot = !description.sweep_axis.empty() && !points.empty();
   if (plot) {
-    sim::render::writeSweepPlot(points, description.name + ": success rate",
-                                description.sweep_axis, (dir / "sweep").string());
+    sim::render::writeSweepPlot(points, description.name + ": success rate", description.sweep_axis,
+                                (dir / "sweep").string());
     lines.push_back("![success rate against " + description.sweep_axis + "](sweep.png)");
     lines.push_back("");
     lines.push_back("The plot for a paper: [sweep.pdf](sweep.pdf), [sweep.svg](sweep.svg).");
@@ -363,10 +363,7 @@ Subcommand addStudyCommand(CLI::App& app) {
                    "replay these trials into ROS bags afterwards: none, failed or all")
       ->check(CLI::IsMember({"none", "failed", "all"}))
       ->capture_default_str();
-  command
-      ->add_option("--bag-points-every", o.bag_points_every,
-                   "each bag's point cloud every N-th frame, 0: none (default 10)")
-      ->check(CLI::NonNegativeNumber);
+  addBagPointsFlag(*command, o.bag_points_every);
   command
       ->add_option("--videos", o.videos,
                    "replay these trials into MP4 videos (panel view, 10 fps) afterwards: none, "

@@ -1,14 +1,26 @@
 #pragma once
 
-// The typeface every picture's words are set in, for the render files that draw with Cairo.
+// The typeface every picture's words are set in, and Cairo's handles, for the render files that
+// draw with Cairo.
 // Private to sim/render: no Cairo type reaches a public header.
 
 #include <cairo.h>
 
+#include <memory>
 #include <string>
 #include <string_view>
 
 namespace corridor::sim::render {
+
+/// Frees Cairo's handles when they go out of scope.
+struct CairoDeleter {
+  void operator()(cairo_t* cr) const { cairo_destroy(cr); }
+  void operator()(cairo_surface_t* surface) const { cairo_surface_destroy(surface); }
+};
+/// A drawing context that is destroyed with its owner.
+using CairoContext = std::unique_ptr<cairo_t, CairoDeleter>;
+/// A surface that is destroyed with its owner.
+using CairoSurface = std::unique_ptr<cairo_surface_t, CairoDeleter>;
 
 /// DejaVu Sans (Debian's fonts-dejavu-core) loaded through FreeType once per process, as a Cairo
 /// font face: the same glyphs on every machine that has the package, whatever fontconfig would

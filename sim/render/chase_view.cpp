@@ -1,5 +1,6 @@
 #include "sim/render/chase_view.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -41,8 +42,11 @@ RgbImage renderChaseView(GlCanvas& canvas, const Scene& scene,
   const double yaw = std::atan2(base.linear()(1, 0), base.linear()(0, 0));
   const Eigen::Vector3d heading(std::cos(yaw), std::sin(yaw), 0.0);
   const Eigen::Vector3d robot(base.translation().x(), base.translation().y(), 0.0);
-  const Eigen::Vector3d eye =
-      robot - options.behind_m * heading + Eigen::Vector3d(0, 0, options.above_m);
+  Eigen::Vector3d eye = robot - options.behind_m * heading + Eigen::Vector3d(0, 0, options.above_m);
+  // Kept between the walls: a robot turned towards a wall would otherwise have the camera behind
+  // the other one, looking at the back of its faces.
+  const double inside_m = 0.5 * scene.world.corridor.width_m - 0.15;
+  eye.y() = std::clamp(eye.y(), -inside_m, inside_m);
   const Eigen::Vector3d target = robot + options.look_ahead_m * heading;
 
   canvas.begin(options.width_px, options.height_px, kSky);

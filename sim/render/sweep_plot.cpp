@@ -72,7 +72,9 @@ std::vector<LabelBox> candidates(const SweepPoint& p, const SweepPlotFrame& f) {
   const std::string text = countLabel(p);
   const double x = f.px(p.x), y = f.py(p.rate);
   const double w = textWidth(text, kScale), h = kGlyphHeight * kScale;
-  const double below = y + 8.0, above = y - 8.0 - h;
+  // Just off the dot (radius 6.5, marked as 7) and the spacing kept from it.
+  const double off_dot = 7.0 + kLabelSpacing + 1.0;
+  const double below = y + off_dot, above = y - off_dot - h;
   const bool prefer_below = p.rate > 0.5;
   std::vector<LabelBox> boxes;
   for (int step = 0; step <= 12; ++step) {
@@ -86,12 +88,20 @@ std::vector<LabelBox> candidates(const SweepPoint& p, const SweepPlotFrame& f) {
   return boxes;
 }
 
-// What a label must keep clear of: every dot and every interval bar with its caps.
-std::vector<LabelBox> marks(const std::vector<SweepPoint>& points, const SweepPlotFrame& f) {
+// The dots, and the interval bars with their caps: what a label keeps clear of.
+std::vector<LabelBox> dotBoxes(const std::vector<SweepPoint>& points, const SweepPlotFrame& f) {
+  std::vector<LabelBox> boxes;
+  for (const auto& p : points) {
+    const double x = f.px(p.x), y = f.py(p.rate);
+    boxes.push_back({x - 7.0, y - 7.0, x + 7.0, y + 7.0});
+  }
+  return boxes;
+}
+
+std::vector<LabelBox> barBoxes(const std::vector<SweepPoint>& points, const SweepPlotFrame& f) {
   std::vector<LabelBox> boxes;
   for (const auto& p : points) {
     const double x = f.px(p.x);
-    boxes.push_back({x - 7.0, f.py(p.rate) - 7.0, x + 7.0, f.py(p.rate) + 7.0});
     boxes.push_back({x - 8.0, f.py(p.high) - 2.0, x + 8.0, f.py(p.low) + 2.0});
   }
   return boxes;
@@ -136,22 +146,27 @@ bool LabelBox::intersects(const LabelBox& other, double margin) const {
 
 std::vector<LabelBox> sweepLabelBoxes(const std::vector<SweepPoint>& points,
                                       const SweepPlotFrame& frame) {
-  const std::vector<LabelBox> obstacles = marks(points, frame);
+  const std::vector<LabelBox> dots = dotBoxes(points, frame);
+  const std::vector<LabelBox> bars = barBoxes(points, frame);
   std::vector<LabelBox> placed;
   for (const auto& p : points) {
     const std::vector<LabelBox> options = candidates(p, frame);
     // First choice: next to the dot (the first two steps) and clear of every label, dot and bar;
-    // else the nearest place clear of the labels (crossing a neighbour's bar rather than
-    // wandering off); the plot area holds both.
+    // else the nearest place clear of the labels and dots (crossing a neighbour's bar rather than
+    // wandering off); else clear of the labels alone. The plot area holds all three.
     constexpr std::size_t kNearPlaces = 8;  // two steps of four places
-    const LabelBox* chosen = nullptr;
-    for (std::size_t k = 0; k < std::min(kNearPlaces, options.size()) && chosen == nullptr; ++k) {
-      const LabelBox& box = options[k];
-      if (insidePlot(box, frame) && clearOf(box, placed) && clearOf(box, obstacles)) chosen = &box;
-    }
-    for (const auto& box : options) {
-      if (chosen == nullptr && insidePlot(box, frame) && clearOf(box, placed)) chosen = &box;
-    }
+    const auto first = [&](std::size_t count, auto&& fits) -> const LabelBox* {
+      for (std::size_t k = 0; k < std::min(count, options.size()); ++k) {
+        if (insidePlot(options[k], frame) && clearOf(options[k], placed) && fits(options[k]))
+          return &options[k];
+      }
+      return nullptr;
+    };
+    const LabelBox* chosen =
+        first(kNearPlaces, [&](const LabelBox& b) { return clearOf(b, dots) && clearOf(b, bars); });
+    if (chosen == nullptr)
+      chosen = first(options.size(), [&](const LabelBox& b) { return clearOf(b, dots); });
+    if (chosen == nullptr) chosen = first(options.size(), [](const LabelBox&) { return true; });
     placed.push_back(chosen != nullptr ? *chosen : options.front());
   }
   return placed;
@@ -189,13 +204,6 @@ SweepPlotFrame sweepPlotFrame(const std::vector<SweepPoint>& points, int width, 
 }
 
 namespace {
-
-struct CairoDeleter {
-  void operator()(cairo_t* cr) const { cairo_destroy(cr); }
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-};
-using Context = std::unique_ptr<cairo_t, CairoDeleter>;
-using Surface = std::unique_ptr<cairo_surface_t, CairoDeleter>;
 
 void setColour(cairo_t* cr, Rgb c) {
   cairo_set_source_rgb(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0);
@@ -298,9 +306,9 @@ void writeVector(const std::string& path, Create create, const std::vector<Sweep
                  const std::string& title, const std::string& x_label, const SweepPlotFrame& f,
                  int width, int height) {
   const std::string partial = path + ".partial";
-  Surface surface(create(partial.c_str(), width, height));
+  CairoSurface surface(create(partial.c_str(), width, height));
   {
-    Context cr(cairo_create(surface.get()));
+    CairoContext cr(cairo_create(surface.get()));
     paintSweepPlot(cr.get(), points, title, x_label, f, width);
   }
   cairo_surface_finish(surface.get());
@@ -317,9 +325,9 @@ void writeVector(const std::string& path, Create create, const std::vector<Sweep
 RgbImage drawSweepPlot(const std::vector<SweepPoint>& points, const std::string& title,
                        const std::string& x_label, int width, int height) {
   const SweepPlotFrame f = sweepPlotFrame(points, width, height);
-  Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height));
+  CairoSurface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height));
   {
-    Context cr(cairo_create(surface.get()));
+    CairoContext cr(cairo_create(surface.get()));
     paintSweepPlot(cr.get(), points, title, x_label, f, width);
   }
   return rgbOf(surface.get(), width, height);

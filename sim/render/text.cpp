@@ -12,18 +12,11 @@ namespace corridor::sim::render {
 
 namespace {
 
-struct CairoDeleter {
-  void operator()(cairo_t* cr) const { cairo_destroy(cr); }
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-};
-using Context = std::unique_ptr<cairo_t, CairoDeleter>;
-using Surface = std::unique_ptr<cairo_surface_t, CairoDeleter>;
-
 // A context on a 1 x 1 surface, for measuring text: one per thread (Cairo contexts are not
 // shared across threads).
 cairo_t* measuringContext() {
-  thread_local Surface surface(cairo_image_surface_create(CAIRO_FORMAT_A8, 1, 1));
-  thread_local Context context(cairo_create(surface.get()));
+  thread_local CairoSurface surface(cairo_image_surface_create(CAIRO_FORMAT_A8, 1, 1));
+  thread_local CairoContext context(cairo_create(surface.get()));
   return context.get();
 }
 
@@ -53,8 +46,8 @@ void drawLine(RgbImage& image, int x, int y, const std::string& line, Rgb colour
   const int margin = 2 * scale;  // accents above the capitals, descenders, side bearings
   const int w = static_cast<int>(std::ceil(advance(line, scale))) + 2 * margin;
   const int h = kLineAdvance * scale + 2 * margin;
-  Surface mask(cairo_image_surface_create(CAIRO_FORMAT_A8, w, h));
-  Context cr(cairo_create(mask.get()));
+  CairoSurface mask(cairo_image_surface_create(CAIRO_FORMAT_A8, w, h));
+  CairoContext cr(cairo_create(mask.get()));
   useTypeface(cr.get(), kEmPx * scale);
   cairo_move_to(cr.get(), margin, margin + 7.0 * scale);
   cairo_show_text(cr.get(), line.c_str());
