@@ -7,7 +7,8 @@ CORRIDOR_PACKAGES=(
   cmake g++ make ccache pkg-config
   libbullet-dev libeigen3-dev libpcl-dev libosmesa6-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev libpng-dev libcli11-dev nlohmann-json3-dev
-  libembree-dev libavcodec-dev libavformat-dev libswscale-dev
+  libembree-dev libavcodec-dev libavformat-dev libswscale-dev libcairo2-dev fonts-dejavu-core
+  libxml2-utils poppler-utils
   librosbag-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev libtf2-msgs-dev
   libvisualization-msgs-dev librcpputils-dev libament-index-cpp-dev python3-rosbag
 )
