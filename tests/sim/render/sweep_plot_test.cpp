@@ -117,8 +117,21 @@ std::vector<SweepPoint> crowdedPoints() {
   return points;
 }
 
-TEST(SweepPlot, NoTwoCountLabelsShareAPixel) {
-  const std::vector<SweepPoint> points = crowdedPoints();
+// The sun sweep's own crowd: four points within a few pixels of each other (0, 0.001, 0.003 and
+// 0.01 on an axis to 0.8), so that their labels compete for the same places.
+std::vector<SweepPoint> clusteredPoints() {
+  std::vector<SweepPoint> points;
+  for (const double x : {0.0, 0.001, 0.003, 0.01}) points.push_back(point(x, 10, 10));
+  points.push_back(point(0.03, 9, 10));
+  points.push_back(point(0.1, 9, 10));
+  points.push_back(point(0.8, 10, 10));
+  return points;
+}
+
+class SweepLabels : public ::testing::TestWithParam<std::vector<SweepPoint> (*)()> {};
+
+TEST_P(SweepLabels, NoTwoCountLabelsShareAPixel) {
+  const std::vector<SweepPoint> points = GetParam()();
   const SweepPlotFrame f = sweepPlotFrame(points, 960, 600);
   const std::vector<LabelBox> labels = sweepLabelBoxes(points, f);
   ASSERT_EQ(labels.size(), points.size());
@@ -135,6 +148,9 @@ TEST(SweepPlot, NoTwoCountLabelsShareAPixel) {
     EXPECT_LT(std::min(std::abs(labels[i].top - dot_y), std::abs(labels[i].bottom - dot_y)), 120.0);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(OneUnitApartAndClustered, SweepLabels,
+                         ::testing::Values(&crowdedPoints, &clusteredPoints));
 
 TEST(SweepPlot, LabelBoxesKnowWhenTheyMeet) {
   const LabelBox a{0, 0, 10, 10};
