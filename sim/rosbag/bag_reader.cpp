@@ -1,6 +1,7 @@
 #include "sim/rosbag/bag_reader.h"
 
 #include <geometry_msgs/Twist.h>
+#include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/exception.h>
 #include <rosbag/bag.h>
@@ -157,6 +158,12 @@ void BagReader::read(const std::vector<std::string>& topic_names, const BagVisit
       } else if (type == "geometry_msgs/Twist" && visitor.twist) {
         const auto twist = m.instantiate<geometry_msgs::Twist>();
         visitor.twist(topic, m.getTime().toSec(), twist->linear.x, twist->angular.z);
+      } else if (type == "nav_msgs/OccupancyGrid" && visitor.grid) {
+        const auto g = m.instantiate<nav_msgs::OccupancyGrid>();
+        visitor.grid(topic, g->header.stamp.toSec(),
+                     {g->header.frame_id, g->info.resolution, static_cast<int>(g->info.width),
+                      static_cast<int>(g->info.height),
+                      bagPose(g->info.origin.position, g->info.origin.orientation), g->data});
       } else if (type == "visualization_msgs/MarkerArray" && visitor.markers) {
         const auto array = m.instantiate<visualization_msgs::MarkerArray>();
         visitor.markers(topic, m.getTime().toSec(), markers(*array));

@@ -37,6 +37,7 @@ struct BagVisitor {
       twist;
   std::function<void(const std::string& topic, double stamp_s, const std::vector<BagMarker>&)>
       markers;
+  std::function<void(const std::string& topic, double stamp_s, const BagGrid&)> grid;
 };
 
 /// A ROS 1 bag opened for reading with Debian's librosbag.

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,7 @@ struct RecordedTrial {
   std::string dir;  ///< the scratch folder, removed when the process ends
   std::string bag;
   std::vector<Frame> frames;
+  std::optional<nav::OccupancyGrid> last_grid;  ///< the obstacle grid of the last frame
 
   RecordedTrial() = default;
   RecordedTrial(const RecordedTrial&) = delete;
@@ -65,6 +67,7 @@ inline RecordedTrial& recordTrial(RecordedTrial& r, const std::string& name,
     r.frames.push_back({t.lastFrame().stamp_s, t.lastFrame(), t.lastOdometry(),
                         t.robot().baseTransform(), out.command, std::string(nav::name(out.status)),
                         std::string(out.situationName())});
+    r.last_grid = t.navigator().perception().result().obstacle_grid;
   });
   trial.run();
   recorder.finish();

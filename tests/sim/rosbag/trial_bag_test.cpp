@@ -6,8 +6,10 @@
 #include <unistd.h>
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "sim/io/depth_export.h"
@@ -151,6 +153,38 @@ TEST(TrialBag, TheTfChainResolvesTheCameraInOdomAndMapAtEveryFrame) {
     EXPECT_TRUE(map_base.isApprox(f.ground_truth, 1e-6)) << "at " << stamp;
     EXPECT_LT((map_base.translation() - f.ground_truth.translation()).norm(), 1e-6);
   }
+}
+
+// Each cell of the last local map, placed by the message's own origin and resolution and taken
+// into the base frame at the odometry pose, holds the occupancy the navigator's grid has there.
+TEST(TrialBag, TheLocalMapsCellsLieWhereTheNavigatorsGridHasThem) {
+  const RecordedTrial& t = trial();
+  std::optional<BagGrid> last;
+  BagVisitor visitor;
+  visitor.grid = [&](const std::string&, double, const BagGrid& g) { last = g; };
+  BagReader(t.bag).read({"/corridor/local_map"}, visitor);
+  ASSERT_TRUE(last && t.last_grid);
+  EXPECT_EQ(last->frame_id, "odom");
+  EXPECT_EQ(last->origin.orientation, (std::array<double, 4>{0.0, 0.0, 0.0, 1.0}));
+  const nav::Pose2 odom_from_base = t.frames.back().odometry;
+  int occupied = 0, unknown = 0;
+  for (int iy = 0; iy < last->height; ++iy) {
+    for (int ix = 0; ix < last->width; ++ix) {
+      const Eigen::Vector2d odom(last->origin.position[0] + (ix + 0.5) * last->resolution_m,
+                                 last->origin.position[1] + (iy + 0.5) * last->resolution_m);
+      const nav::Pose2 in_base = odom_from_base.inverse().compose({odom.x(), odom.y(), 0.0});
+      const float log_odds = t.last_grid->logOdds({in_base.x_m, in_base.y_m});
+      const int expected = log_odds == 0.0f
+                               ? -1
+                               : static_cast<int>(std::lround(100.0 / (1.0 + std::exp(-log_odds))));
+      ASSERT_EQ(last->cells[static_cast<std::size_t>(iy) * last->width + ix], expected)
+          << "cell " << ix << ", " << iy;
+      occupied += expected > 50;
+      unknown += expected < 0;
+    }
+  }
+  EXPECT_GT(occupied, 20);  // walls and a box were seen
+  EXPECT_GT(unknown, 100);  // and not everything
 }
 
 TEST(TrialBag, AFailedWriteLeavesNoFile) {
