@@ -86,9 +86,7 @@ int NearnessDiagram::sectorOf(double bearing_rad) const {
   return std::clamp(s, 0, params_.sectors - 1);
 }
 
-double NearnessDiagram::sectorAngle(int sector) const {
-  return -kPi + (sector + 0.5) * (2.0 * kPi / params_.sectors);
-}
+double NearnessDiagram::sectorAngle(int sector) const { return params_.sectorBisector(sector); }
 
 void NearnessDiagram::clearSectors() {
   std::fill(distance_sq_.begin(), distance_sq_.end(), std::numeric_limits<double>::infinity());

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <numbers>
 #include <string_view>
 #include <vector>
 
@@ -72,6 +73,10 @@ struct NdParams {
   /// The discontinuity threshold actually used.
   [[nodiscard]] double discontinuityThreshold() const {
     return discontinuity_m > 0.0 ? discontinuity_m : footprint.width();
+  }
+  /// Bearing of sector i's bisector: sector i is centred on -pi + (i + 1/2) * 2 pi / sectors.
+  [[nodiscard]] double sectorBisector(int sector) const {
+    return -std::numbers::pi + (sector + 0.5) * (2.0 * std::numbers::pi / sectors);
   }
 };
 

@@ -59,7 +59,9 @@ int navigateCommand(const NavigateOptions& o, std::ostream& out, std::ostream& e
   setup.odom_frame = o.odom_frame;
   setup.base_frame = o.base_frame;
   if (!robotSetUp(o, setup, errors)) return kBadInput;
-  if (!makeResultFolder(o.out_dir, o.overwrite, errors)) return kBadInput;
+  // A folder holding results is refused before the bag is read; with --overwrite its results are
+  // removed only once the bag has been navigated, so that a bad bag leaves them as they were.
+  if (!o.overwrite && !makeResultFolder(o.out_dir, false, errors)) return kBadInput;
   std::ostringstream records;
   sim::rosbag::BagNavigationCounts counts;
   try {
@@ -83,6 +85,7 @@ int navigateCommand(const NavigateOptions& o, std::ostream& out, std::ostream& e
     errors << "corridor-sim: navigate: " << e.what() << '\n';
     return kBadInput;
   }
+  if (o.overwrite && !makeResultFolder(o.out_dir, true, errors)) return kBadInput;
   const std::string nav_path = (std::filesystem::path(o.out_dir) / "nav.jsonl").string();
   sim::io::writeFileAtomically(nav_path, records.str());
   out << counts.frames << " frames navigated";

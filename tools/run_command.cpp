@@ -47,10 +47,11 @@ int runTrialCommand(const RunOptions& options, std::ostream& out, std::ostream& 
       selectTrial("run", options.scenario_file, options.condition, options.seed, errors);
   if (!selection) return 2;
   const sim::spec::ScenarioSpec& scenario = selection->scenario;
-  if (!options.out_dir.empty() && !makeResultFolder(options.out_dir, options.overwrite, errors))
-    return 2;
+  // The bag's file first: a refused flag must not have cleared the --out folder.
   if (!options.bag_file.empty() &&
       !outputFileWritable("run: --bag", options.bag_file, options.overwrite, errors))
+    return 2;
+  if (!options.out_dir.empty() && !makeResultFolder(options.out_dir, options.overwrite, errors))
     return 2;
   sim::experiment::Trial trial(scenario, selection->seed, selection->condition, selection->index);
   const sim::experiment::TrialRecord* record = nullptr;

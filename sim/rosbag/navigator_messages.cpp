@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "nav/nearness_diagram.h"
 #include "sim/rosbag/bag_poses.h"
 
 namespace corridor::sim::rosbag {
@@ -66,7 +65,6 @@ std::vector<BagMarker> skirtingMarkers(const nav::NavigatorOutput& out) {
 // The ND's goal, its direction of motion theta_v, the chosen region as a fan of its sectors'
 // bisectors, and the situation as text above the robot.
 std::vector<BagMarker> ndMarkers(const nav::NavigatorOutput& out, const nav::NdParams& params) {
-  const nav::NearnessDiagram nd(params);  // for its sectors' bearings
   const int sectors = params.sectors;
   std::vector<BagMarker> markers{deleteAll()};
   BagMarker goal;
@@ -98,7 +96,7 @@ std::vector<BagMarker> ndMarkers(const nav::NavigatorOutput& out, const nav::NdP
     constexpr double kFanRadiusM = 1.5;
     fan.points.push_back({0.0, 0.0, 0.0});
     for (int k = 0; k < std::min(region.width, sectors); ++k) {
-      const double a = nd.sectorAngle((region.first + k) % sectors);
+      const double a = params.sectorBisector((region.first + k) % sectors);
       fan.points.push_back({kFanRadiusM * std::cos(a), kFanRadiusM * std::sin(a), 0.0});
     }
     fan.points.push_back({0.0, 0.0, 0.0});

@@ -94,10 +94,18 @@ struct TrialBagRecorder::Impl {
   }
 };
 
-TrialBagRecorder::TrialBagRecorder(const std::string& path, const TrialBagOptions& options)
-    : impl_(std::make_unique<Impl>(path, options)) {
+namespace {
+
+// Refuses bad options before any file is made.
+const TrialBagOptions& checked(const TrialBagOptions& options) {
   if (options.points_every < 0) throw std::invalid_argument("points_every must be at least 0");
+  return options;
 }
+
+}  // namespace
+
+TrialBagRecorder::TrialBagRecorder(const std::string& path, const TrialBagOptions& options)
+    : impl_(std::make_unique<Impl>(path, checked(options))) {}
 
 TrialBagRecorder::~TrialBagRecorder() = default;
 

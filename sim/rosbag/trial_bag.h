@@ -35,7 +35,8 @@ struct TrialBagOptions {
 /// map and its skirting lines and Nearness Diagram as markers.
 class TrialBagRecorder {
  public:
-  /// Starts the bag at `path` (it appears on finish()). Throws std::runtime_error.
+  /// Starts the bag at `path` (it appears on finish()). Throws std::invalid_argument for a
+  /// negative points_every, std::runtime_error when the file cannot be made.
   TrialBagRecorder(const std::string& path, const TrialBagOptions& options = {});
   ~TrialBagRecorder();
   TrialBagRecorder(const TrialBagRecorder&) = delete;

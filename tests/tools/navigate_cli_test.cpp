@@ -147,6 +147,19 @@ TEST_F(NavigateCli, RefusesTfWithoutTheOdometryEdge) {
                 "small.bag: /tf has no world -> base_link pose");
 }
 
+TEST_F(NavigateCli, ABadBagLeavesEarlierResultsInPlaceEvenWithOverwrite) {
+  std::filesystem::create_directories(dir_ / "out");
+  write("out/nav.jsonl", "earlier\n");
+  const CliResult r = runCli("navigate " + bag("rgb.bag", {.rgb_image = true}) + " --out " +
+                             (dir_ / "out").string() + " --overwrite");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_EQ(readWholeFile(dir_ / "out" / "nav.jsonl"), "earlier\n");
+  const CliResult good =
+      runCli("navigate " + bag("good.bag") + " --out " + (dir_ / "out").string() + " --overwrite");
+  EXPECT_EQ(good.status, 0) << good.output;
+  EXPECT_NE(readWholeFile(dir_ / "out" / "nav.jsonl"), "earlier\n");
+}
+
 TEST_F(NavigateCli, RefusesABagOutInAMissingFolder) {
   expectRefused(bag("small.bag"), "--bag-out " + (dir_ / "missing" / "out.bag").string(),
                 "out.bag: cannot create the bag");
