@@ -3,7 +3,8 @@
 # condition lowers navigation.velocity.max_linear_mps (the robot's own limit caps it) and is one
 # point of the plot (sweep.png). Only the paper's corridor (13 m from entrance to exit): the
 # scenario's 60 s time limit leaves the slowest point room there (about 40 s), but not in the
-# 24 m and 20 m corridors, where a slow robot would fail by the clock, not by its navigation.
+# other corridors (22 m and 18 m from entrance to exit), where a slow robot would fail by the
+# clock, not by its navigation.
 name: speed_sweep
 sweep_axis: top speed v_max, m/s
 scenario: paper_trial.yaml

@@ -1,8 +1,10 @@
 # A narrower, longer office corridor with doors set back into both walls (the paper's "two other
-# testing corridors", first of two). Frames and units as in paper_corridor.yaml.
+# testing corridors", first of two). Its walls run on 5 m past the exit line, beyond the Kinect's
+# 4 m range, so that the trial is judged inside the walls. Frames and units as in
+# paper_corridor.yaml.
 name: narrow_doors_corridor
 corridor:
-  length_m: 24.0
+  length_m: 28.0
   width_m: 1.9
   wall_height_m: 2.6
   wall_thickness_m: 0.12

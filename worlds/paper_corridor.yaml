@@ -1,9 +1,10 @@
 # The paper's testing corridor (Section V): about 15 m long and 2.5 m wide, windows along one
-# side. World frame: x from the entrance end along the corridor, y to the left (y = 0 on the centre
-# line), z up. Lengths in metres, angles in degrees.
+# side; its walls run on 5 m past the exit line (19 m in all), beyond the Kinect's 4 m range, so
+# that the trial is judged inside the walls. World frame: x from the entrance end along the
+# corridor, y to the left (y = 0 on the centre line), z up. Lengths in metres, angles in degrees.
 name: paper_corridor
 corridor:
-  length_m: 15.0
+  length_m: 19.0
   width_m: 2.5
   wall_height_m: 2.7
   wall_thickness_m: 0.12

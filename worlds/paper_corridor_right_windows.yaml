@@ -1,9 +1,11 @@
 # The paper's testing corridor with its windows in the right wall, the wall the robot follows
 # (paper_corridor.yaml has them in the left one): for sun_geometry_sweep_followed_wall.yaml, so
-# that the sun can fall beside the skirting the robot follows. Frame and units as paper_corridor.
+# that the sun can fall beside the skirting the robot follows. Like it, 19 m long: the walls run
+# on 5 m past the exit line, beyond the Kinect's 4 m range, so that the trial is judged inside the
+# walls. Frame and units as paper_corridor.
 name: paper_corridor_right_windows
 corridor:
-  length_m: 15.0
+  length_m: 19.0
   width_m: 2.5
   wall_height_m: 2.7
   wall_thickness_m: 0.12

@@ -1,9 +1,10 @@
 # A wider corridor with pillars standing out of both walls (the paper's "two other testing
-# corridors", second of two): the skirting line breaks at every pillar. Frames and units as in
-# paper_corridor.yaml.
+# corridors", second of two): the skirting line breaks at every pillar. Its walls run on 5 m past
+# the exit line, beyond the Kinect's 4 m range, so that the trial is judged inside the walls.
+# Frames and units as in paper_corridor.yaml.
 name: wide_pillars_corridor
 corridor:
-  length_m: 20.0
+  length_m: 24.0
   width_m: 3.2
   wall_height_m: 3.0
   wall_thickness_m: 0.15

@@ -203,6 +203,20 @@ void rejectOverlappingFeatures(const WorldSpec& spec) {
   }
 }
 
+// The Kinect v1's 4 m maximum range: the stack never sees the walls end before the exit line.
+constexpr double kExitRunoutM = 4.0;
+
+// No trial is decided by where the walls end (a nanometre's slack forgives rounding: 5.1 - 1.1).
+void requireExitRunout(MapReader& map, const WorldSpec& spec) {
+  const double runout_m = spec.corridor.length_m - spec.exit_x_m;
+  if (runout_m < kExitRunoutM - 1e-9) {
+    map.required("exit_x_m")
+        .fail("the walls must go on at least " + formatMetres(kExitRunoutM) +
+              " past the exit line (they end " + formatMetres(runout_m) + " past it at length_m " +
+              formatMetres(spec.corridor.length_m) + ")");
+  }
+}
+
 void rejectDuplicateNames(const WorldSpec& spec) {
   std::set<std::string> names;
   auto check = [&](const std::string& name, const SpecLocation& where) {
@@ -231,6 +245,7 @@ WorldSpec readWorld(const NodeRef& root) {
     map.required("exit_x_m")
         .fail("must be beyond entrance_x_m (" + formatMetres(spec.entrance_x_m) + ")");
   }
+  requireExitRunout(map, spec);
   spec.bearing_rad = map.angleDegOr("bearing_deg", 0.0, {0.0, 360.0, false, true});
   if (auto boxes = map.optional("boxes")) {
     const auto items = boxes->elements();

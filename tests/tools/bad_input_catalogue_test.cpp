@@ -42,7 +42,7 @@ class BadInputCatalogue : public ScratchFolderTest {
 
 TEST_F(BadInputCatalogue, EveryBadFileIsNamedAtItsLineColumnAndKey) {
   const std::string world =
-      "name: t\ncorridor: {length_m: 10, width_m: 2, wall_height_m: 2.5}\n"
+      "name: t\ncorridor: {length_m: 14, width_m: 2, wall_height_m: 2.5}\n"
       "skirting: {height_m: 0.1, thickness_m: 0.02}\nentrance_x_m: 1\nexit_x_m: 9\n";
   const std::string robot = readWholeFile(kSource + "/worlds/robots/pioneer2at.yaml");
   ASSERT_FALSE(robot.empty());
@@ -63,27 +63,30 @@ TEST_F(BadInputCatalogue, EveryBadFileIsNamedAtItsLineColumnAndKey) {
       {"broken.yaml", "corridor: [1, 2\n", "2:1: (root): not valid YAML"},
       {"unknown_kind.yaml", "hello: world\n", "1:1: (root): cannot tell what this file is"},
       // World: numbers, types, keys.
-      {"w_nan.yaml", edit(world, "length_m: 10", "length_m: .nan"),
+      {"w_nan.yaml", edit(world, "length_m: 14", "length_m: .nan"),
        "2:22: corridor.length_m: must be a finite number, got '.nan'"},
       {"w_inf.yaml", edit(world, "width_m: 2", "width_m: .inf"),
        "2:35: corridor.width_m: must be a finite number, got '.inf'"},
-      {"w_quoted.yaml", edit(world, "length_m: 10", "length_m: \"10\""),
-       "2:22: corridor.length_m: expected a number, got the quoted text '10'"},
+      {"w_quoted.yaml", edit(world, "length_m: 14", "length_m: \"14\""),
+       "2:22: corridor.length_m: expected a number, got the quoted text '14'"},
       {"w_duplicate.yaml", world + "exit_x_m: 8\n",
        "6:1: exit_x_m: duplicate key (first given on line 5)"},
       {"w_unknown.yaml", world + "colour: red\n", "6:1: colour: unknown key"},
       {"w_misspelt.yaml", edit(world, "skirting:", "skirtin:"),
        "3:1: skirting: required key is missing (is 'skirtin' a misspelling?)"},
       {"w_sequence.yaml",
-       edit(world, "{length_m: 10, width_m: 2, wall_height_m: 2.5}", "[10, 2, 2.5]"),
+       edit(world, "{length_m: 14, width_m: 2, wall_height_m: 2.5}", "[14, 2, 2.5]"),
        "2:11: corridor: expected a mapping, got a sequence"},
       {"w_exit.yaml", edit(world, "exit_x_m: 9", "exit_x_m: 0.5"),
        "5:11: exit_x_m: must be beyond entrance_x_m (1 m)"},
+      {"w_runout.yaml", edit(world, "exit_x_m: 9", "exit_x_m: 13.5"),
+       "5:11: exit_x_m: the walls must go on at least 4 m past the exit line (they end 0.5 m past "
+       "it at length_m 14 m)"},
       // World: contradictory geometry.
       {"w_window_outside.yaml",
-       world + "windows:\n  - {wall: left, center_x_m: 9.8, width_m: 1, sill_height_m: 0.9, "
+       world + "windows:\n  - {wall: left, center_x_m: 13.8, width_m: 1, sill_height_m: 0.9, "
                "height_m: 1}\n",
-       "7:30: windows[0].center_x_m: spans x 9.3 m to 10.3 m, outside the wall (0 to 10 m)"},
+       "7:30: windows[0].center_x_m: spans x 13.3 m to 14.3 m, outside the wall (0 to 14 m)"},
       {"w_window_above.yaml",
        world + "windows:\n  - {wall: left, center_x_m: 5, width_m: 1, sill_height_m: 1.5, "
                "height_m: 1.5}\n",

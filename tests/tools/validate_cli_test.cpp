@@ -26,6 +26,7 @@ class ValidateCli : public corridor::testing::ScratchFolderTest {};
 TEST_F(ValidateCli, ShippedFilesAreValidAndPrintNothing) {
   const Result r =
       run("validate " + kSource + "/worlds/paper_corridor.yaml " + kSource +
+          "/worlds/paper_corridor_right_windows.yaml " + kSource +
           "/worlds/narrow_doors_corridor.yaml " + kSource + "/worlds/wide_pillars_corridor.yaml " +
           kSource + "/worlds/robots/pioneer3dx.yaml " + kSource + "/worlds/robots/pioneer2at.yaml");
   EXPECT_EQ(r.status, 0);
@@ -34,7 +35,7 @@ TEST_F(ValidateCli, ShippedFilesAreValidAndPrintNothing) {
 
 TEST_F(ValidateCli, EachBadFileGetsOneLineAndExitTwo) {
   const std::string world_head =
-      "name: t\ncorridor: {length_m: 10, width_m: 2, wall_height_m: 2.5}\n"
+      "name: t\ncorridor: {length_m: 14, width_m: 2, wall_height_m: 2.5}\n"
       "skirting: {height_m: 0.1, thickness_m: 0.02}\nentrance_x_m: 1\nexit_x_m: 9\n";
   struct Case {
     std::string file_name;

@@ -1,8 +1,9 @@
-# A 5 m piece of the paper's corridor for the Slurm test: a trial takes a few simulated seconds,
-# so a 12-trial study runs in seconds of CPU. One window for the sun, one box near the path.
+# A short piece of the paper's corridor for the Slurm test: a trial takes a few simulated seconds,
+# so a 12-trial study runs in seconds of CPU. One window for the sun, one box near the path. The
+# exit line is at 3.5 m; the walls run on 5 m past it, beyond the Kinect's 4 m range.
 name: short_corridor
 corridor:
-  length_m: 5.0
+  length_m: 8.5
   width_m: 2.5
   wall_height_m: 2.7
   wall_thickness_m: 0.12

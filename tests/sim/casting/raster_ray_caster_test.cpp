@@ -236,7 +236,7 @@ TEST(RasterRayCaster, ACameraAgainstABoxIsExactToo) {
 const char* kAbuttingBoxes = R"(name: abutting
 entrance_x_m: 1.0
 exit_x_m: 9.0
-corridor: {length_m: 10.0, width_m: 4.0, wall_height_m: 2.7, wall_thickness_m: 0.12}
+corridor: {length_m: 14.0, width_m: 4.0, wall_height_m: 2.7, wall_thickness_m: 0.12}
 skirting: {height_m: 0.10, thickness_m: 0.015}
 boxes:
   - {name: left_box, size_m: [0.5, 1.0, 1.0], position_m: [3.0, 0.5]}

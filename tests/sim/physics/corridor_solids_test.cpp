@@ -42,10 +42,10 @@ TEST(CorridorSolids, PaperCorridorHasWallsSkirtingAndBoxesWhereSpecified) {
     }
     if (s.kind == physics::SolidKind::kBox) ++boxes;
   }
-  EXPECT_NEAR(right_wall_length, 15.0, 1e-9);
+  EXPECT_NEAR(right_wall_length, 19.0, 1e-9);
   // Skirting runs the whole length on both sides, under the windows too.
-  EXPECT_NEAR(right_skirting_length, 15.0, 1e-9);
-  EXPECT_NEAR(left_skirting_length, 15.0, 1e-9);
+  EXPECT_NEAR(right_skirting_length, 19.0, 1e-9);
+  EXPECT_NEAR(left_skirting_length, 19.0, 1e-9);
   EXPECT_EQ(boxes, 2);
   EXPECT_EQ(solids.front().kind, physics::SolidKind::kFloor);
   EXPECT_NEAR(solids.front().center_m.z() + solids.front().half_extents_m.z(), 0.0, 1e-12);

@@ -11,7 +11,7 @@ namespace corridor::sim::render {
 namespace {
 
 const char* const kWorld = R"(name: small
-corridor: {length_m: 8.0, width_m: 2.0, wall_height_m: 2.5, wall_thickness_m: 0.12}
+corridor: {length_m: 12.0, width_m: 2.0, wall_height_m: 2.5, wall_thickness_m: 0.12}
 skirting: {height_m: 0.1, thickness_m: 0.015}
 entrance_x_m: 0.5
 exit_x_m: 7.5

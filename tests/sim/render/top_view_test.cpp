@@ -12,9 +12,10 @@
 namespace corridor::sim::render {
 namespace {
 
-// A 6 m x 2 m corridor, one window on the left wall, one box right of the centre line.
+// A 10 m x 2 m corridor (the walls run 4.5 m past the exit line), one window on the left wall,
+// one box right of the centre line.
 const char* const kWorld = R"(name: small
-corridor: {length_m: 6.0, width_m: 2.0, wall_height_m: 2.5, wall_thickness_m: 0.12}
+corridor: {length_m: 10.0, width_m: 2.0, wall_height_m: 2.5, wall_thickness_m: 0.12}
 skirting: {height_m: 0.1, thickness_m: 0.015}
 entrance_x_m: 0.5
 exit_x_m: 5.5

@@ -12,10 +12,11 @@ namespace {
 
 const std::string kWorlds = std::string(CORRIDOR_SOURCE_DIR) + "/worlds/";
 
-// A small valid world; each bad case changes one line of it.
+// A small valid world; each bad case changes one line of it. Its walls run on 4.5 m past the
+// exit line.
 const std::string kValid = R"(name: test
 corridor:
-  length_m: 10.0
+  length_m: 14.0
   width_m: 2.0
   wall_height_m: 2.5
 skirting:
@@ -71,7 +72,7 @@ TEST(WorldSpecLoader, BearingIsReadInDegreesAndDefaultsToNorth) {
 TEST(WorldSpecLoader, ShippedWorldsLoadAsWritten) {
   const spec::WorldSpec paper = spec::loadWorldSpec(kWorlds + "paper_corridor.yaml");
   EXPECT_EQ(paper.name, "paper_corridor");
-  EXPECT_DOUBLE_EQ(paper.corridor.length_m, 15.0);
+  EXPECT_DOUBLE_EQ(paper.corridor.length_m, 19.0);
   EXPECT_DOUBLE_EQ(paper.corridor.width_m, 2.5);
   EXPECT_EQ(paper.windows.size(), 4u);
   for (const auto& w : paper.windows) EXPECT_EQ(w.side, spec::WallSide::kLeft);
@@ -126,10 +127,10 @@ TEST(WorldSpecLoader, BoxesMayTouchButNotOverlap) {
 
 TEST(WorldSpecLoader, UnknownKeyIsNamedWithASuggestion) {
   // A misspelt required key is pointed at as the likely culprit.
-  expectError(replaceLine(kValid, 3, "  lenght_m: 10.0"), 3, "corridor.length_m",
+  expectError(replaceLine(kValid, 3, "  lenght_m: 14.0"), 3, "corridor.length_m",
               "required key is missing (is 'lenght_m' a misspelling?)");
   // Otherwise a missing key points at the mapping that lacks it (its first line).
-  expectError(replaceLine(kValid, 3, "  height_m: 10.0"), 3, "corridor.length_m",
+  expectError(replaceLine(kValid, 3, "  height_m: 14.0"), 3, "corridor.length_m",
               "required key is missing");
   expectError(replaceLine(kValid, 4, "  width_m: 2.0\n  colour: red"), 5, "corridor.colour",
               "unknown key");
@@ -142,7 +143,7 @@ TEST(WorldSpecLoader, UnknownKeyIsNamedWithASuggestion) {
 TEST(WorldSpecLoader, WrongTypesAreRejected) {
   expectError(replaceLine(kValid, 3, "  length_m: long"), 3, "corridor.length_m",
               "expected a number, got 'long'");
-  expectError(replaceLine(kValid, 3, "  length_m: \"10\""), 3, "corridor.length_m", "quoted text");
+  expectError(replaceLine(kValid, 3, "  length_m: \"14\""), 3, "corridor.length_m", "quoted text");
   expectError(replaceLine(kValid, 2, "corridor: 5\nold_corridor:"), 2, "corridor",
               "expected a mapping, got '5'");
   expectError(replaceLine(kValid, 12, "  - {name: b1, size_m: [0.4, 0.4], position_m: [5.0, 0.0]}"),
@@ -163,7 +164,37 @@ TEST(WorldSpecLoader, OutOfRangeAndNonFiniteNumbersAreRejected) {
       12, "boxes[0].size_m[1]", "must be > 0");
   expectError(replaceLine(kValid, 10, "exit_x_m: 0.2"), 10, "exit_x_m",
               "must be beyond entrance_x_m");
-  expectError(replaceLine(kValid, 10, "exit_x_m: 11"), 10, "exit_x_m", "must lie in [0, 10]");
+  expectError(replaceLine(kValid, 10, "exit_x_m: 15"), 10, "exit_x_m", "must lie in [0, 14]");
+}
+
+TEST(WorldSpecLoader, WallsMustRunOnAtLeastTheKinectsRangePastTheExitLine) {
+  expectError(replaceLine(kValid, 10, "exit_x_m: 13.5"), 10, "exit_x_m",
+              "the walls must go on at least 4 m past the exit line (they end 0.5 m past it at "
+              "length_m 14 m)");
+  // Exactly 4 m is enough, also where the subtraction rounds below it (11.7 - 7.7 < 4).
+  EXPECT_DOUBLE_EQ(spec::parseWorldSpec(replaceLine(kValid, 10, "exit_x_m: 10"), "w.yaml").exit_x_m,
+                   10.0);
+  EXPECT_DOUBLE_EQ(
+      spec::parseWorldSpec(
+          replaceLine(replaceLine(kValid, 3, "  length_m: 11.7"), 10, "exit_x_m: 7.7"), "w.yaml")
+          .exit_x_m,
+      7.7);
+}
+
+TEST(WorldSpecLoader, EveryShippedWorldLoads) {
+  int worlds = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kWorlds)) {
+    if (!entry.is_regular_file() || entry.path().extension() != ".yaml") continue;
+    ++worlds;
+    try {
+      const spec::WorldSpec w = spec::loadWorldSpec(entry.path().string());
+      EXPECT_EQ(w.name, entry.path().stem().string());
+      EXPECT_GE(w.corridor.length_m - w.exit_x_m, 4.0) << w.name;
+    } catch (const spec::SpecError& e) {
+      ADD_FAILURE() << e.what();
+    }
+  }
+  EXPECT_GE(worlds, 4);  // paper_corridor (and its right-windows twin), narrow_doors, wide_pillars
 }
 
 TEST(WorldSpecLoader, GeometryThatCannotBeBuiltIsRejected) {
@@ -171,7 +202,7 @@ TEST(WorldSpecLoader, GeometryThatCannotBeBuiltIsRejected) {
       replaceLine(kValid, 12, "  - {name: b1, size_m: [0.4, 0.4, 0.5], position_m: [5.0, 0.9]}"),
       12, "boxes[0].position_m", "outside the corridor");
   expectError(
-      replaceLine(kValid, 12, "  - {name: b1, size_m: [0.4, 0.4, 0.5], position_m: [9.9, 0.0]}"),
+      replaceLine(kValid, 12, "  - {name: b1, size_m: [0.4, 0.4, 0.5], position_m: [13.9, 0.0]}"),
       12, "boxes[0].position_m", "outside the corridor");
   expectError(
       replaceLine(
@@ -181,7 +212,7 @@ TEST(WorldSpecLoader, GeometryThatCannotBeBuiltIsRejected) {
   expectError(
       replaceLine(
           kValid, 14,
-          "  - {wall: left, center_x_m: 9.8, width_m: 1.0, sill_height_m: 0.9, height_m: 1.0}"),
+          "  - {wall: left, center_x_m: 13.8, width_m: 1.0, sill_height_m: 0.9, height_m: 1.0}"),
       14, "windows[0].center_x_m", "outside the wall");
   expectError(
       replaceLine(
