@@ -16,6 +16,8 @@ add_library(corridor_nav
   follow_wall.cpp
   ground_transform.cpp
   navigator.cpp
+  nd_guards.cpp
+  nd_security_zone.cpp
   nearness_diagram.cpp
   occupancy_grid.cpp
   perception.cpp

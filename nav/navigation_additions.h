@@ -27,9 +27,17 @@ struct NavigationAdditions {
   /// Eq. 9's heading factor as 1 - 2|theta_v|/pi. Off: Abs(1 - 2 theta_v/pi) as printed, capped
   /// at v_max (the paper's maximum traversing velocity).
   bool symmetric_velocity = true;
+  /// Where the paper says only "the ND algorithm is employed", our choices: a uniform security
+  /// distance round the rectangle, Eq. 10's w_max the robot's limit, no rectangle guards, LS2 from
+  /// the high-safety direction, turning in place without a navigable region, obstacles at cell
+  /// centres. Off: Player's nd as it ships (NdParams::usePlayerChoices, NdParams' avoid_dist_m and
+  /// max_rot_speed_deg_s), the ND a Pioneer most likely ran in 2011.
+  bool own_nd_choices = true;
 
   /// Every addition off: the paper's method as published.
-  [[nodiscard]] static NavigationAdditions none() { return {false, false, false, false, false}; }
+  [[nodiscard]] static NavigationAdditions none() {
+    return {false, false, false, false, false, false};
+  }
 
   /// The field list (see nav/param_fields.h): keys as a scenario's `navigation.additions`.
   template <class Self, class V>
@@ -40,6 +48,7 @@ struct NavigationAdditions {
     v.flag("turn_back", self.turn_back);
     v.flag("goal_side_clearance", self.goal_side_clearance);
     v.flag("symmetric_velocity", self.symmetric_velocity);
+    v.flag("own_nd_choices", self.own_nd_choices);
   }
 
   /// Equal when every switch is.

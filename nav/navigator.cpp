@@ -2,12 +2,13 @@
 
 #include <cmath>
 
+#include "nav/nd_guards.h"
+
 namespace corridor::nav {
 namespace {
 
 NavigatorParams normalised(NavigatorParams params) {
   params.validate();
-  params.velocity.security_distance_m = params.nd.security_distance_m;
   // Each component holds its own copy of the switches it obeys.
   const NavigationAdditions on = params.effectiveAdditions();
   params.perception.nominal_mount_without_floor = on.nominal_mount_without_floor;
@@ -15,6 +16,10 @@ NavigatorParams normalised(NavigatorParams params) {
   params.follow_wall.turn_back = on.turn_back;
   params.nd.goal_side_clearance = on.goal_side_clearance;
   params.velocity.symmetric_velocity = on.symmetric_velocity;
+  if (!on.own_nd_choices) {
+    params.nd.usePlayerChoices();
+    params.velocity.max_angular_radps = params.nd.max_rot_speed_radps;
+  }
   return params;
 }
 
@@ -36,6 +41,8 @@ std::string_view name(NavStatus status) {
       return "bad_odometry";
     case NavStatus::kNoFloor:
       return "no_floor";
+    case NavStatus::kEmergencyStop:
+      return "emergency_stop";
   }
   return "unknown";
 }
@@ -118,10 +125,12 @@ const NavigatorOutput& Navigator::control(const SkirtingLine& left, const Skirti
   output_.nd.goal_sector = nd.goal_sector;
   output_.nd.nearest_boundary_m = nd.nearest_boundary_m;
   output_.nd.low_safety = nd.low_safety;
+  output_.nd.safety_ratio = nd.safety_ratio;
   output_.nd.distance_m.assign(nd.distance_m.begin(), nd.distance_m.end());
   output_.nd.obstacle_angle_rad.assign(nd.obstacle_angle_rad.begin(), nd.obstacle_angle_rad.end());
   output_.nd.clearance_m.assign(nd.clearance_m.begin(), nd.clearance_m.end());
   output_.nd.boundary_m.assign(nd.boundary_m.begin(), nd.boundary_m.end());
+  output_.nd.security_m.assign(nd.security_m.begin(), nd.security_m.end());
   output_.nd.pnd.assign(nd.pnd.begin(), nd.pnd.end());
   output_.nd.rnd.assign(nd.rnd.begin(), nd.rnd.end());
   output_.nd.regions.assign(nd.regions.begin(), nd.regions.end());
@@ -134,14 +143,20 @@ const NavigatorOutput& Navigator::control(const SkirtingLine& left, const Skirti
   if (wall.status == FollowWallStatus::kLostWalls && params_.stop_when_lost) {
     output_.status = NavStatus::kLostWalls;
     output_.command = {};
+  } else if (nd.situation == NdSituation::kEmergencyStop) {
+    output_.status = NavStatus::kEmergencyStop;
+    output_.command = {};
   } else if (nd.situation == NdSituation::kNoValley) {
     output_.status = NavStatus::kNoValley;
     const double turn = params_.no_valley_turn_fraction * params_.velocity.max_angular_radps;
-    output_.command = {0.0, nd.goal_angle_rad >= 0.0 ? turn : -turn};
+    output_.command = params_.nd.stop_without_region
+                          ? VelocityCommand{}
+                          : VelocityCommand{0.0, nd.goal_angle_rad >= 0.0 ? turn : -turn};
   } else {
     output_.status = NavStatus::kDriving;
-    output_.command =
-        velocityLaw(params_.velocity, nd.theta_v_rad, nd.low_safety, nd.nearest_boundary_m);
+    output_.command = applyRectangleGuards(
+        params_.nd, nd,
+        velocityLaw(params_.velocity, nd.theta_v_rad, nd.low_safety, nd.safety_ratio));
   }
   return output_;
 }

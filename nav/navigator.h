@@ -24,11 +24,13 @@ struct NavigatorParams {
   PerceptionParams perception;
   FollowWallParams follow_wall;
   NdParams nd;
-  /// Its security_distance_m is replaced by nd.security_distance_m (one d_s for Eq. 9 and ND).
+  /// Eqs. 9-10; their d_b/d_s is ND's safety ratio. Without own_nd_choices, w_max is ND's
+  /// max_rot_speed_radps.
   VelocityParams velocity;
   /// With lost_walls (no wall for longer than the follow-wall timeout), command a stop.
   bool stop_when_lost = true;
-  /// With no navigable region, turn in place towards the goal at this fraction of w_max.
+  /// With no navigable region, turn in place towards the goal at this fraction of w_max (unless
+  /// ND's stop_without_region).
   double no_valley_turn_fraction = 0.5;
   /// Our additions to the paper's method, each a switch.
   NavigationAdditions additions;
@@ -73,9 +75,11 @@ enum class NavStatus {
   /// no floor found and the nominal-mount addition off: stopped, as the paper's method has no
   /// ground transform without the floor
   kNoFloor,
+  /// an obstacle inside the front arc of the outline (ND's emergency_stop): stopped this frame
+  kEmergencyStop,
 };
 
-/// "driving", "no_valley", "lost_walls", "blind", "bad_odometry", "no_floor".
+/// "driving", "no_valley", "lost_walls", "blind", "bad_odometry", "no_floor", "emergency_stop".
 [[nodiscard]] std::string_view name(NavStatus status);
 
 /// One control cycle's command and its debug record (every intermediate result).

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 
+#include "nav/nd_security_zone.h"
 #include "nav/pose2.h"
 
 namespace corridor::nav {
@@ -25,7 +26,29 @@ double RobotFootprint::boundaryDistance(double bearing_rad) const {
   return std::min(along, across);
 }
 
+double RobotFootprint::outlineDistance(double bearing_rad, bool front_arc) const {
+  if (front_arc && std::abs(wrapAngle(bearing_rad)) <= frontCornerBearing()) {
+    return frontCornerRadius();
+  }
+  return boundaryDistance(bearing_rad);
+}
+
+double RobotFootprint::frontCornerBearing() const { return std::atan2(half_width_m, front_m); }
+
+double RobotFootprint::frontCornerRadius() const { return std::hypot(front_m, half_width_m); }
+
 void NdParams::validate() const { checkFields(*this, "NdParams"); }
+
+void NdParams::usePlayerChoices() {
+  player_security_zone = true;
+  front_arc_outline = true;
+  emergency_stop = true;
+  front_contact_guard = true;
+  rear_swing_guard = true;
+  ls2_from_target = true;
+  stop_without_region = true;
+  obstacles_on_near_face = true;
+}
 
 std::string_view name(NdSituation situation) {
   switch (situation) {
@@ -41,6 +64,8 @@ std::string_view name(NdSituation situation) {
       return "HSNR";
     case NdSituation::kNoValley:
       return "no_valley";
+    case NdSituation::kEmergencyStop:
+      return "emergency_stop";
   }
   return "unknown";
 }
@@ -66,6 +91,7 @@ NearnessDiagram::NearnessDiagram(const NdParams& params) : params_(params) {
   result_.obstacle_angle_rad.assign(n, 0.0);
   result_.clearance_m.assign(n, -1.0);
   result_.boundary_m.assign(n, 0.0);
+  result_.security_m.assign(n, 0.0);
   result_.pnd.assign(n, 0.0);
   result_.rnd.assign(n, 0.0);
   result_.regions.reserve(n);
@@ -75,8 +101,10 @@ NearnessDiagram::NearnessDiagram(const NdParams& params) : params_(params) {
   left_points_.reserve(n);
   right_points_.reserve(n);
   for (int i = 0; i < params_.sectors; ++i) {
-    result_.boundary_m[static_cast<std::size_t>(i)] =
-        params_.footprint.boundaryDistance(sectorAngle(i));
+    const auto k = static_cast<std::size_t>(i);
+    result_.boundary_m[k] =
+        params_.footprint.outlineDistance(sectorAngle(i), params_.front_arc_outline);
+    result_.security_m[k] = securityDistance(params_, sectorAngle(i));
   }
 }
 
@@ -109,7 +137,9 @@ const NdResult& NearnessDiagram::evaluate(const OccupancyGrid& grid,
   const int cells = grid.cellsPerSide();
   for (int iy = 0; iy < cells; ++iy) {
     for (int ix = 0; ix < cells; ++ix) {
-      if (grid.cellLogOdds(ix, iy) > threshold) addPoint(grid.cellCentreBase(ix, iy));
+      if (grid.cellLogOdds(ix, iy) <= threshold) continue;
+      addPoint(params_.obstacles_on_near_face ? grid.cellNearestPointBase(ix, iy)
+                                              : grid.cellCentreBase(ix, iy));
     }
   }
   solve(goal_base);
@@ -232,8 +262,9 @@ void NearnessDiagram::sectorise() {
       const Eigen::Vector2d& p = nearest_point_[k];
       r.distance_m[k] = std::sqrt(distance_sq_[k]);
       r.obstacle_angle_rad[k] = std::atan2(p.y(), p.x());
-      r.clearance_m[k] = std::max(
-          0.0, r.distance_m[k] - params_.footprint.boundaryDistance(r.obstacle_angle_rad[k]));
+      r.clearance_m[k] =
+          std::max(0.0, r.distance_m[k] - params_.footprint.outlineDistance(
+                                              r.obstacle_angle_rad[k], params_.front_arc_outline));
       r.pnd[k] = params_.max_range_m + w - r.distance_m[k];
       r.rnd[k] = params_.max_range_m + r.boundary_m[k] - r.distance_m[k];
       r.nearest_boundary_m = std::min(r.nearest_boundary_m, r.clearance_m[k]);
@@ -306,38 +337,40 @@ void NearnessDiagram::chooseDiscontinuity() {
   }
 }
 
-void NearnessDiagram::findClosestObstacles(double& left_clearance, double& right_clearance) {
+void NearnessDiagram::findClosestObstacles(double& left_ratio, double& right_ratio) {
   const int n = params_.sectors;
   NdResult& r = result_;
-  const double ds = params_.security_distance_m;
-  // Closest obstacles within d_s on either side of the target direction: a left one limits
-  // turning left.
+  // Closest obstacles within their sector's d_s on either side of the target direction, by
+  // clearance over d_s (Player's dr/ds): a left one limits turning left.
   r.closest_left_sector = -1;
   r.closest_right_sector = -1;
-  left_clearance = std::numeric_limits<double>::infinity();
-  right_clearance = std::numeric_limits<double>::infinity();
+  left_ratio = std::numeric_limits<double>::infinity();
+  right_ratio = std::numeric_limits<double>::infinity();
   for (int i = 0; i < n; ++i) {
-    const double clearance = r.clearance_m[static_cast<std::size_t>(i)];
-    if (clearance < 0.0 || clearance > ds) continue;
-    const double relative =
-        wrapAngle(r.obstacle_angle_rad[static_cast<std::size_t>(i)] - r.target_angle_rad);
+    const auto k = static_cast<std::size_t>(i);
+    const double clearance = r.clearance_m[k];
+    if (clearance < 0.0 || clearance > r.security_m[k]) continue;
+    const double ratio = clearance / r.security_m[k];
+    const double relative = wrapAngle(r.obstacle_angle_rad[k] - r.target_angle_rad);
     if (relative >= 0.0) {
-      if (clearance < left_clearance) {
-        left_clearance = clearance;
+      if (ratio < left_ratio) {
+        left_ratio = ratio;
         r.closest_left_sector = i;
       }
-    } else if (clearance < right_clearance) {
-      right_clearance = clearance;
+    } else if (ratio < right_ratio) {
+      right_ratio = ratio;
       r.closest_right_sector = i;
     }
   }
   r.low_safety = r.closest_left_sector >= 0 || r.closest_right_sector >= 0;
+  r.safety_ratio = r.low_safety ? std::min(left_ratio, right_ratio) : 1.0;
 }
 
 double NearnessDiagram::highSafetyDirection(NdSituation& high) const {
   const int n = params_.sectors;
   const double w = params_.discontinuityThreshold();
-  const double ds = params_.security_distance_m;
+  // Player passes the discontinuity at the security distance straight ahead (solHSWR, nd.cc).
+  const double ds = securityDistance(params_, 0.0);
   const NdResult& r = result_;
   // The high-safety direction of the chosen region (also the starting point of the LS laws).
   // Angles stay unwrapped (offsets from a bearing in (-pi, pi]) until the very end.
@@ -364,20 +397,17 @@ double NearnessDiagram::highSafetyDirection(NdSituation& high) const {
   return partial;
 }
 
-double NearnessDiagram::lowSafetyDirection(double partial, double left_clearance,
-                                           double right_clearance) {
-  const double ds = params_.security_distance_m;
+double NearnessDiagram::lowSafetyDirection(double partial, double left_ratio, double right_ratio) {
   NdResult& r = result_;
   double theta = partial;
   if (r.closest_left_sector >= 0 && r.closest_right_sector >= 0) {
     // LS2: centre between the closest obstacles on both sides, turning away from the nearer one
-    // in proportion to the imbalance of their clearances.
+    // in proportion to the imbalance of their clearances. It starts from the high-safety
+    // direction, or as Player's solLS2 from the target's.
     r.situation = NdSituation::kLowSafety2;
-    const double cl = left_clearance / ds;
-    const double cr = right_clearance / ds;
-    const double base = wrapAngle(partial);
-    if (cl + cr > 1e-9) {
-      const double imbalance = (cl - cr) / (cl + cr);
+    const double base = wrapAngle(params_.ls2_from_target ? r.target_angle_rad : partial);
+    if (left_ratio + right_ratio > 1e-9) {
+      const double imbalance = (left_ratio - right_ratio) / (left_ratio + right_ratio);
       theta = base + imbalance * (imbalance < 0.0 ? base + kPi / 2 : kPi / 2 - base);
     } else {
       theta = base;
@@ -387,8 +417,9 @@ double NearnessDiagram::lowSafetyDirection(double partial, double left_clearance
     // away direction is taken as an offset from `partial` in (-pi, pi], never re-normalised
     // before blending, so it cannot flip to the obstacle's side (Player's -(pi + 0.01) clamp).
     r.situation = NdSituation::kLowSafety1;
-    const int o = r.closest_left_sector >= 0 ? r.closest_left_sector : r.closest_right_sector;
-    const double c = r.clearance_m[static_cast<std::size_t>(o)] / ds;
+    const bool left = r.closest_left_sector >= 0;
+    const int o = left ? r.closest_left_sector : r.closest_right_sector;
+    const double c = left ? left_ratio : right_ratio;
     const double away =
         wrapAngle(r.obstacle_angle_rad[static_cast<std::size_t>(o)] + kPi - partial);
     theta = partial + (1.0 - c) * away;
@@ -396,9 +427,30 @@ double NearnessDiagram::lowSafetyDirection(double partial, double left_clearance
   return theta;
 }
 
+bool NearnessDiagram::insideFrontArc() const {
+  const double corner_bearing = params_.footprint.frontCornerBearing();
+  const double corner_radius = params_.footprint.frontCornerRadius();
+  for (std::size_t k = 0; k < result_.distance_m.size(); ++k) {
+    const double d = result_.distance_m[k];
+    if (d >= 0.0 && d <= corner_radius && std::abs(result_.obstacle_angle_rad[k]) <= corner_bearing)
+      return true;
+  }
+  return false;
+}
+
+void NearnessDiagram::stopWith(NdSituation situation) {
+  NdResult& r = result_;
+  r.situation = situation;
+  r.low_safety = r.nearest_boundary_m <= securityDistance(params_, 0.0);
+  r.safety_ratio = 1.0;
+  r.closest_left_sector = -1;
+  r.closest_right_sector = -1;
+  r.theta_unclipped_rad = r.goal_angle_rad;
+  r.theta_v_rad = std::clamp(r.goal_angle_rad, -kPi / 2, kPi / 2);
+}
+
 void NearnessDiagram::solve(const Eigen::Vector2d& goal_base) {
   const int n = params_.sectors;
-  const double ds = params_.security_distance_m;
   NdResult& r = result_;
 
   sectorise();
@@ -409,23 +461,24 @@ void NearnessDiagram::solve(const Eigen::Vector2d& goal_base) {
     const int from_first = (r.goal_sector - region.first + n) % n;
     region.contains_goal = from_first < region.width;
   }
-  chooseTarget(goal_base.norm());
-
-  if (r.target == NdTarget::kNone) {
-    r.situation = NdSituation::kNoValley;
-    r.low_safety = r.nearest_boundary_m <= ds;
-    r.closest_left_sector = -1;
-    r.closest_right_sector = -1;
-    r.theta_unclipped_rad = r.goal_angle_rad;
-    r.theta_v_rad = std::clamp(r.goal_angle_rad, -kPi / 2, kPi / 2);
+  r.chosen_region = -1;
+  r.target = NdTarget::kNone;
+  // Player checks for an emergency before it looks for a region (IterarND, nd.cc).
+  if (params_.emergency_stop && insideFrontArc()) {
+    stopWith(NdSituation::kEmergencyStop);
     return;
   }
-  double left_clearance = 0.0, right_clearance = 0.0;
-  findClosestObstacles(left_clearance, right_clearance);
+  chooseTarget(goal_base.norm());
+  if (r.target == NdTarget::kNone) {
+    stopWith(NdSituation::kNoValley);
+    return;
+  }
+  double left_ratio = 0.0, right_ratio = 0.0;
+  findClosestObstacles(left_ratio, right_ratio);
   NdSituation high = NdSituation::kHighSafetyGoalRegion;
   const double partial = highSafetyDirection(high);
   const double theta =
-      r.low_safety ? lowSafetyDirection(partial, left_clearance, right_clearance) : partial;
+      r.low_safety ? lowSafetyDirection(partial, left_ratio, right_ratio) : partial;
   if (!r.low_safety) r.situation = high;
   // Clip the unwrapped angle: a blend that went clockwise past -pi stays a right turn (wrapping
   // first would make it +pi - epsilon, a left turn: Player's LS clamp bug).

@@ -129,6 +129,17 @@ Eigen::Vector2d OccupancyGrid::cellCentreBase(int ix, int iy) const {
   return {c * x + s * y, -s * x + c * y};
 }
 
+Eigen::Vector2d OccupancyGrid::cellNearestPointBase(int ix, int iy) const {
+  // Clamp the robot's odometry position into the cell's square, then rotate into the base frame.
+  const double x0 = static_cast<double>(origin_ix_ + ix) * params_.cell_m;
+  const double y0 = static_cast<double>(origin_iy_ + iy) * params_.cell_m;
+  const double x = std::clamp(pose_.x_m, x0, x0 + params_.cell_m) - pose_.x_m;
+  const double y = std::clamp(pose_.y_m, y0, y0 + params_.cell_m) - pose_.y_m;
+  const double c = cos_yaw_;
+  const double s = sin_yaw_;
+  return {c * x + s * y, -s * x + c * y};
+}
+
 int OccupancyGrid::occupiedCount() const {
   return static_cast<int>(std::count_if(log_odds_.begin(), log_odds_.end(),
                                         [&](float v) { return v > params_.occupied_log_odds; }));

@@ -85,6 +85,8 @@ class OccupancyGrid {
   }
   /// Centre of cell (ix, iy) in the robot base frame.
   [[nodiscard]] Eigen::Vector2d cellCentreBase(int ix, int iy) const;
+  /// The point of cell (ix, iy) nearest the robot's origin, in the robot base frame.
+  [[nodiscard]] Eigen::Vector2d cellNearestPointBase(int ix, int iy) const;
   /// Number of cells above the occupied threshold.
   [[nodiscard]] int occupiedCount() const;
   /// The robot pose the window is centred on.

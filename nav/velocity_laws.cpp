@@ -9,10 +9,18 @@ namespace corridor::nav {
 void VelocityParams::validate() const { checkFields(*this, "VelocityParams"); }
 
 VelocityCommand velocityLaw(const VelocityParams& params, double theta_v_rad, bool low_safety,
-                            double nearest_boundary_m) {
+                            double safety_ratio) {
   constexpr double kHalfPi = std::numbers::pi / 2;
   const double theta =
       std::isfinite(theta_v_rad) ? std::clamp(theta_v_rad, -kHalfPi, kHalfPi) : 0.0;
+  // d_b/d_s, capped at 1 so that low safety never drives faster than high safety.
+  const double ratio =
+      low_safety && std::isfinite(safety_ratio) ? std::clamp(safety_ratio, 0.0, 1.0) : 1.0;
+  if (params.nd_motion_generator) {
+    const double c = std::max(0.2, ratio);
+    return {params.max_linear_mps * c * std::cos(theta),
+            params.max_angular_radps * c * std::sin(theta)};
+  }
   // The paper prints Abs(1 - 2 theta/pi), which drives faster when turning right than left and
   // reaches 2 v_max at theta = -pi/2; the symmetric 1 - 2|theta|/pi is what ND implementations
   // use and what the paper's decision tree implies. Printed, it is capped at the v_max the paper
@@ -21,11 +29,7 @@ VelocityCommand velocityLaw(const VelocityParams& params, double theta_v_rad, bo
                                     ? 1.0 - std::abs(theta) / kHalfPi
                                     : std::min(1.0, std::abs(1.0 - theta / kHalfPi));
   double v = params.max_linear_mps * heading_factor;
-  if (low_safety) {
-    // Eq. 9's d_b/d_s, capped at 1 so that low safety never drives faster than high safety.
-    const double ratio = std::clamp(nearest_boundary_m / params.security_distance_m, 0.0, 1.0);
-    v *= std::isfinite(ratio) ? ratio : 0.0;
-  }
+  if (low_safety) v *= std::isfinite(safety_ratio) ? ratio : 0.0;
   return {v, params.max_angular_radps * theta / kHalfPi};
 }
 

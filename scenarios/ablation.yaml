@@ -40,6 +40,11 @@ conditions:
     navigation: {additions: {symmetric_velocity: false}}
     baseline: all_on_daylight
     paper: {successes: 27, trials: 30}
+  - name: player_nd_daylight
+    lighting: lighting/daylight.yaml
+    navigation: {additions: {own_nd_choices: false}}
+    baseline: all_on_daylight
+    paper: {successes: 27, trials: 30}
   - name: paper_strict_daylight
     lighting: lighting/daylight.yaml
     navigation: {paper_strict: true}
@@ -77,6 +82,12 @@ conditions:
     lighting: lighting/direct_sunlight.yaml
     sun_range: {compass_azimuth_deg: [165, 195], elevation_deg: [35, 55]}
     navigation: {additions: {symmetric_velocity: false}}
+    baseline: all_on_direct_sun
+    paper: {successes: 3, trials: 30}
+  - name: player_nd_direct_sun
+    lighting: lighting/direct_sunlight.yaml
+    sun_range: {compass_azimuth_deg: [165, 195], elevation_deg: [35, 55]}
+    navigation: {additions: {own_nd_choices: false}}
     baseline: all_on_direct_sun
     paper: {successes: 3, trials: 30}
   - name: paper_strict_direct_sun

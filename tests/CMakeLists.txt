@@ -21,6 +21,8 @@ corridor_test(nav_tests
     nav/ground_transform_test.cpp
     nav/navigator_faults_test.cpp
     nav/navigator_test.cpp
+    nav/nd_guards_test.cpp
+    nav/nd_security_zone_test.cpp
     nav/nearness_diagram_test.cpp
     nav/occupancy_grid_test.cpp
     nav/param_fields_test.cpp

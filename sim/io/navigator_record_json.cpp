@@ -64,6 +64,7 @@ Json ndJson(const nav::NavigatorOutput& output) {
   j["goal_sector"] = nd.goal_sector;
   j["nearest_boundary_m"] = number(nd.nearest_boundary_m);
   j["low_safety"] = nd.low_safety;
+  j["safety_ratio"] = number(nd.safety_ratio);
   j["chosen_region"] = nd.chosen_region;
   j["target"] = std::string(nav::name(nd.target));
   j["target_angle_rad"] = number(nd.target_angle_rad);
@@ -74,7 +75,8 @@ Json ndJson(const nav::NavigatorOutput& output) {
   j["sectors"] = {{"count", sectors},
                   {"distance_m", numbers(nd.distance_m)},
                   {"obstacle_bearing_rad", numbers(nd.obstacle_angle_rad)},
-                  {"clearance_m", numbers(nd.clearance_m)}};
+                  {"clearance_m", numbers(nd.clearance_m)},
+                  {"security_m", numbers(nd.security_m)}};
   return j;
 }
 

@@ -16,7 +16,7 @@ enum class JsonLayout { kPretty, kOneLine };
 ///   floor {found, height_m, pitch_down_rad, used_nominal_mount},
 ///   lines {left, right} each {found, offset_m, direction_rad, inliers, confidence},
 ///   follow_wall {status, case, goal_base_m [x, y], reference {valid, slope, intercept_m}},
-///   nd {situation, theta_v_rad, goal_angle_rad, nearest_boundary_m, low_safety},
+///   nd {situation, theta_v_rad, goal_angle_rad, nearest_boundary_m, low_safety, safety_ratio},
 ///   command {v_mps, w_radps}.
 /// The floor values are the ones Eq. 2 used (height_m and pitch_down_rad of the perception
 /// result: estimated, or nominal when used_nominal_mount). Non-finite numbers are written as the

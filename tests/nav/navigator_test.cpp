@@ -289,6 +289,16 @@ TEST(NavigatorTest, ControlLeavesNoAllocationBehindFrameToFrame) {
   EXPECT_EQ(navigator.output().nd.regions.capacity(), regions_capacity);
 }
 
+// Obstacles all round the robot, 0.6 m from its centre: no region is navigable.
+OccupancyGrid ringAroundTheRobot() {
+  OccupancyGrid ring;
+  for (int i = 0; i < 720; ++i) {
+    ring.addObstacle({0.6 * std::cos(i * kPi / 360), 0.6 * std::sin(i * kPi / 360)});
+  }
+  ring.commitFrame();
+  return ring;
+}
+
 TEST(NavigatorTest, LostWallsStopsAndNoValleyTurnsInPlace) {
   Navigator navigator;
   OccupancyGrid empty;
@@ -302,16 +312,33 @@ TEST(NavigatorTest, LostWallsStopsAndNoValleyTurnsInPlace) {
 
   // Boxed in: no navigable region.
   Navigator boxed;
-  OccupancyGrid ring;
-  for (int i = 0; i < 720; ++i) {
-    ring.addObstacle({0.6 * std::cos(i * kPi / 360), 0.6 * std::sin(i * kPi / 360)});
-  }
-  ring.commitFrame();
+  const OccupancyGrid ring = ringAroundTheRobot();
   const NavigatorOutput& stuck = boxed.control(none, wallLine(-0.8, {}), ring, {}, 0.0);
   EXPECT_EQ(stuck.status, NavStatus::kNoValley);
   EXPECT_EQ(stuck.situationName(), "no_valley");
   EXPECT_EQ(stuck.command.linear_mps, 0.0);
   EXPECT_LT(stuck.command.angular_radps, 0.0);  // the goal is to the right (td from the wall)
+}
+
+TEST(NavigatorTest, WithPlayersNdNoNavigableRegionStops) {
+  // Player's driver stops and drops its goal when ND finds no region (nd_plugin.cc); the next
+  // frame brings a new goal.
+  NavigatorParams params;
+  params.additions.own_nd_choices = false;
+  Navigator boxed(params);
+  const OccupancyGrid ring = ringAroundTheRobot();
+  const NavigatorOutput& stuck = boxed.control(SkirtingLine{}, wallLine(-0.8, {}), ring, {}, 0.0);
+  EXPECT_EQ(stuck.status, NavStatus::kNoValley);
+  EXPECT_EQ(stuck.command.linear_mps, 0.0);
+  EXPECT_EQ(stuck.command.angular_radps, 0.0);
+}
+
+TEST(NavigatorTest, WithPlayersNdEq10TurnsAtPlayersMaxRotSpeed) {
+  NavigatorParams params;
+  params.additions.own_nd_choices = false;
+  const Navigator navigator(params);
+  EXPECT_NEAR(navigator.params().velocity.max_angular_radps, 45.0 * kPi / 180.0, 1e-15);
+  EXPECT_EQ(Navigator().params().velocity.max_angular_radps, VelocityParams{}.max_angular_radps);
 }
 
 TEST(NavigatorTest, LowSafetySlowsDownByDbOverDs) {
@@ -412,6 +439,16 @@ TEST(NavigatorTest, PaperStrictIsEveryAdditionOffWhateverTheSwitchesSay) {
     EXPECT_FALSE(used.follow_wall.turn_back);
     EXPECT_FALSE(used.nd.goal_side_clearance);
     EXPECT_FALSE(used.velocity.symmetric_velocity);
+    // Where the paper is silent on ND, Player's nd.
+    EXPECT_TRUE(used.nd.player_security_zone);
+    EXPECT_TRUE(used.nd.front_arc_outline);
+    EXPECT_TRUE(used.nd.emergency_stop);
+    EXPECT_TRUE(used.nd.front_contact_guard);
+    EXPECT_TRUE(used.nd.rear_swing_guard);
+    EXPECT_TRUE(used.nd.ls2_from_target);
+    EXPECT_TRUE(used.nd.stop_without_region);
+    EXPECT_TRUE(used.nd.obstacles_on_near_face);
+    EXPECT_FALSE(used.velocity.nd_motion_generator);  // Eqs. 9-10 as printed
   }
   const Navigator defaults;
   EXPECT_TRUE(defaults.params().follow_wall.turn_back);

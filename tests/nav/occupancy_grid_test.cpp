@@ -101,6 +101,32 @@ TEST(OccupancyGrid, CellCentresAreInTheBaseFrame) {
   EXPECT_EQ(found, 1);
 }
 
+TEST(OccupancyGrid, NearestPointOfACellFacesTheRobot) {
+  // Cells are 5 cm squares on the odometry frame's 5 cm lattice. The robot at (0.01, 0.02),
+  // turned 90 deg left: the cell [1.00, 1.05] x [0.00, 0.05] is nearest at its edge point
+  // (1.00, 0.02), 0.99 m to the robot's right; the robot itself sits outside its y span only by
+  // its x.
+  OccupancyGrid grid;
+  const Pose2 pose{0.01, 0.02, std::numbers::pi / 2};
+  grid.reset(pose);
+  grid.addObstacle({0.01, -1.01});  // odometry (1.02, 0.03) in the base frame
+  grid.commitFrame();
+  int found = 0;
+  for (int iy = 0; iy < grid.cellsPerSide(); ++iy) {
+    for (int ix = 0; ix < grid.cellsPerSide(); ++ix) {
+      if (grid.cellLogOdds(ix, iy) <= 0.0f) continue;
+      ++found;
+      const Eigen::Vector2d near = grid.cellNearestPointBase(ix, iy);
+      EXPECT_NEAR(near.x(), 0.0, 1e-12);
+      EXPECT_NEAR(near.y(), -0.99, 1e-12);
+      const Eigen::Vector2d centre = grid.cellCentreBase(ix, iy);
+      EXPECT_NEAR(centre.x(), 0.005, 1e-12);
+      EXPECT_NEAR(centre.y(), -1.015, 1e-12);
+    }
+  }
+  EXPECT_EQ(found, 1);
+}
+
 TEST(OccupancyGrid, ValidateNamesTheField) {
   OccupancyGridParams p;
   p.log_odds_miss = 0.5f;

@@ -68,6 +68,16 @@ std::vector<testing::Expected<NdParams>> ndFields() {
       CORRIDOR_NUMBER(P, discontinuity_m, "discontinuity_m", atLeast(0.0)),
       CORRIDOR_MEMBER(P, footprint, "footprint", Kind::kGroup),
       CORRIDOR_MEMBER(P, goal_side_clearance, "goal_side_clearance", Kind::kFlag),
+      CORRIDOR_NUMBER(P, avoid_dist_m, "avoid_dist_m", greaterThan(0.0)),
+      CORRIDOR_NUMBER(P, max_rot_speed_radps, "max_rot_speed_deg_s", greaterThan(0.0)),
+      CORRIDOR_MEMBER(P, player_security_zone, "player_security_zone", Kind::kFlag),
+      CORRIDOR_MEMBER(P, front_arc_outline, "front_arc_outline", Kind::kFlag),
+      CORRIDOR_MEMBER(P, emergency_stop, "emergency_stop", Kind::kFlag),
+      CORRIDOR_MEMBER(P, front_contact_guard, "front_contact_guard", Kind::kFlag),
+      CORRIDOR_MEMBER(P, rear_swing_guard, "rear_swing_guard", Kind::kFlag),
+      CORRIDOR_MEMBER(P, ls2_from_target, "ls2_from_target", Kind::kFlag),
+      CORRIDOR_MEMBER(P, stop_without_region, "stop_without_region", Kind::kFlag),
+      CORRIDOR_MEMBER(P, obstacles_on_near_face, "obstacles_on_near_face", Kind::kFlag),
   };
 }
 
@@ -76,8 +86,8 @@ std::vector<testing::Expected<VelocityParams>> velocityFields() {
   return {
       CORRIDOR_NUMBER(P, max_linear_mps, "max_linear_mps", greaterThan(0.0)),
       CORRIDOR_NUMBER(P, max_angular_radps, "max_angular_deg_s", greaterThan(0.0)),
-      CORRIDOR_NUMBER(P, security_distance_m, "security_distance_m", greaterThan(0.0)),
       CORRIDOR_MEMBER(P, symmetric_velocity, "symmetric_velocity", Kind::kFlag),
+      CORRIDOR_MEMBER(P, nd_motion_generator, "nd_motion_generator", Kind::kFlag),
   };
 }
 
@@ -169,6 +179,7 @@ std::vector<testing::Expected<NavigationAdditions>> additionsFields() {
       CORRIDOR_MEMBER(P, turn_back, "turn_back", Kind::kFlag),
       CORRIDOR_MEMBER(P, goal_side_clearance, "goal_side_clearance", Kind::kFlag),
       CORRIDOR_MEMBER(P, symmetric_velocity, "symmetric_velocity", Kind::kFlag),
+      CORRIDOR_MEMBER(P, own_nd_choices, "own_nd_choices", Kind::kFlag),
   };
 }
 
