@@ -44,6 +44,7 @@ corridor_test(sim_tests
     sim/casting/kinect_world_test.cpp
     sim/casting/kinect_light_test.cpp
     sim/experiment/closed_loop_test.cpp
+    sim/experiment/failed_stops_test.cpp
     sim/experiment/failure_cause_test.cpp
     sim/experiment/frame_evidence_test.cpp
     sim/experiment/proportion_statistics_test.cpp

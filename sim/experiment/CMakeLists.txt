@@ -9,6 +9,7 @@ add_library(corridor_experiment
   study.cpp
   study_merge.cpp
   study_folder.cpp
+  failed_stops.cpp
   study_report.cpp
   sun_exposure.cpp
   trial.cpp

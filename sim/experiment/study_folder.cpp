@@ -29,6 +29,13 @@ StudyDescription describeStudy(const spec::StudySpec& study, const std::string& 
   d.trials = study.trials;
   d.shard = std::to_string(shard) + "/" + std::to_string(shards);
   d.build = buildIdentityJson();
+  auto extent = [&](const spec::WorldSpec& w) {
+    d.corridors[w.name] = {w.exit_x_m, w.corridor.length_m};
+  };
+  for (const auto& w : study.worlds) extent(w);
+  if (study.worlds.empty()) {
+    for (const auto& c : study.conditions) extent(c.scenario.world);
+  }
   return d;
 }
 
@@ -52,6 +59,12 @@ std::string studyJson(const StudyDescription& d) {
   j["trials"] = d.trials;
   j["shard"] = d.shard;
   if (!d.build.is_null()) j["build"] = d.build;
+  if (!d.corridors.empty()) {
+    nlohmann::ordered_json corridors = nlohmann::ordered_json::object();
+    for (const auto& [name, e] : d.corridors)
+      corridors[name] = {{"exit_x_m", e.exit_x_m}, {"walls_end_x_m", e.walls_end_x_m}};
+    j["corridors"] = corridors;
+  }
   return j.dump(2) + "\n";
 }
 
@@ -81,6 +94,10 @@ StudyDescription readStudyJson(const fs::path& path) {
     d.trials = j.value("trials", 0);
     d.shard = j.value("shard", "0/1");
     if (j.contains("build")) d.build = j.at("build");
+    if (j.contains("corridors")) {
+      for (const auto& [name, e] : j.at("corridors").items())
+        d.corridors[name] = {e.at("exit_x_m").get<double>(), e.at("walls_end_x_m").get<double>()};
+    }
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(path.string() + ": not a study.json (" + e.what() + ")");
   }
@@ -101,7 +118,8 @@ void writeStudyResults(const fs::path& dir, const StudyDescription& d,
   const auto summaries = summariseStudy(d, records);
   io::writeFileAtomically((dir / "summary.csv").string(), summaryCsv(summaries));
   io::writeFileAtomically((dir / "report.md").string(),
-                          reportMarkdown(d.name, summaries, report_lines, d.sweep_axis));
+                          reportMarkdown(d.name, summaries, report_lines, d.sweep_axis,
+                                         failedStopsMarkdown(records, d.conditions, d.corridors)));
   io::writeFileAtomically((dir / "study.json").string(), studyJson(d));
 }
 

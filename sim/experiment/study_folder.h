@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/experiment/failed_stops.h"
 #include "sim/experiment/study_report.h"
 #include "sim/experiment/trial_record.h"
 #include "sim/spec/study_spec.h"
@@ -23,13 +24,15 @@ struct StudyDescription {
   std::string name;
   std::vector<std::string> conditions;
   std::map<std::string, spec::PaperCount> paper;
-  std::string sweep_axis;                      ///< empty when the study is not a sweep
-  std::map<std::string, double> sweep_values;  ///< condition -> value, for a sweep
+  std::string sweep_axis;                        ///< empty when the study is not a sweep
+  std::map<std::string, double> sweep_values;    ///< condition -> value, for a sweep
   std::map<std::string, std::string> baselines;  ///< condition -> the condition it is set beside
   std::string study_file;
   int trials = 0;                ///< per condition
   std::string shard = "0/1";     ///< "K/N", or "merged" for a folder merge wrote (not resumable)
   nlohmann::ordered_json build;  ///< buildIdentityJson() of the run; null in older folders
+  /// Each corridor's exit line and walls' end by world name; empty in older folders.
+  std::map<std::string, CorridorExtent> corridors;
 };
 
 /// The description of `study` run from `study_file` as shard `shard` of `shards` by this build.

@@ -246,7 +246,7 @@ std::string summaryCsv(const std::vector<ConditionSummary>& summaries) {
 std::string reportMarkdown(const std::string& study_name,
                            const std::vector<ConditionSummary>& summaries,
                            const std::vector<std::string>& extra_lines,
-                           const std::string& sweep_axis) {
+                           const std::string& sweep_axis, const std::string& stops_markdown) {
   bool sweep = false;
   for (const auto& s : summaries) sweep = sweep || s.sweep_value.has_value();
   std::string md = "# " + study_name + "\n\n";
@@ -287,9 +287,11 @@ std::string reportMarkdown(const std::string& study_name,
     md += "No failures.\n";
   }
   md += "\n## Failure causes\n\n" + causeTable(summaries);
-  const bool any_baseline = std::any_of(summaries.begin(), summaries.end(),
-                                        [](const ConditionSummary& s) { return !s.baseline.empty(); });
+  const bool any_baseline =
+      std::any_of(summaries.begin(), summaries.end(),
+                  [](const ConditionSummary& s) { return !s.baseline.empty(); });
   if (any_baseline) md += "\n## Against the baseline\n\n" + baselineTable(summaries);
+  if (!stops_markdown.empty()) md += "\n## Where the failed trials stopped\n\n" + stops_markdown;
   md += "\n## Sun exposure\n\n" + exposureTable(summaries);
 
   if (!extra_lines.empty()) {

@@ -35,11 +35,11 @@ struct ConditionSummary {
   double mean_min_clearance_m = 0.0;   ///< over all trials; NaN for no trials
   double mean_sun_exposure = 0.0;      ///< over all trials; NaN for no trials
   std::map<std::string, WorldExposure> exposure_by_world;  ///< by world name
-  std::optional<double> sweep_value;   ///< the condition's place on a sweep study's axis
-  std::string baseline;                ///< the condition it is set beside, or empty
-  int baseline_successes = 0;          ///< that condition's successes
-  int baseline_trials = 0;             ///< and trials
-  double baseline_fisher_p = 0.0;      ///< two-sided Fisher exact p against it; NaN without one
+  std::optional<double> sweep_value;  ///< the condition's place on a sweep study's axis
+  std::string baseline;               ///< the condition it is set beside, or empty
+  int baseline_successes = 0;         ///< that condition's successes
+  int baseline_trials = 0;            ///< and trials
+  double baseline_fisher_p = 0.0;     ///< two-sided Fisher exact p against it; NaN without one
 };
 
 /// Summarises `records` per condition, in `condition_order` (a condition with no records gets
@@ -66,13 +66,15 @@ struct ConditionSummary {
 /// rate, Fisher p), the failure reasons, the failure causes (a condition x cause table of
 /// counts: a row per condition with a failure, a column per cause that occurred, in precedence
 /// order), each condition against its baseline (when any has one: both counts and Fisher's p),
-/// the sun exposure per condition and corridor (mean, and trials never exposed), then
+/// where the failed trials stopped (`stops_markdown`, failedStopsMarkdown's table, when not
+/// empty), the sun exposure per condition and corridor (mean, and trials never exposed), then
 /// `extra_lines` verbatim (e.g. image links). The sweep column is headed
 /// `sweep_axis` (or "sweep value" when that is empty). Holds nothing that varies between equal
 /// runs.
 [[nodiscard]] std::string reportMarkdown(const std::string& study_name,
                                          const std::vector<ConditionSummary>& summaries,
                                          const std::vector<std::string>& extra_lines,
-                                         const std::string& sweep_axis = {});
+                                         const std::string& sweep_axis = {},
+                                         const std::string& stops_markdown = {});
 
 }  // namespace corridor::sim::experiment
