@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Re-runs the studies whose results the README reports and compares each with the files recorded
 # in docs/results/: summary.csv byte for byte and trials.jsonl by its SHA-256. Exit 0 when every
-# study gave the recorded bytes. Not part of the test suite: about 70 minutes on 2 cores.
+# study gave the recorded bytes. Not part of the test suite: about 80 minutes on 2 cores.
 #   tools/reproduce.sh [--exe CORRIDOR_SIM] [--threads N] [--record] [STUDY...]
-# STUDY names are table1, table1_vga, sun_sweep, sun_geometry_sweep,
-# sun_geometry_sweep_followed_wall, speed_sweep, ablation (default: all; ablation alone is about
-# 30 minutes). --record writes the
+# STUDY names are table1, table1_vga, table1_paper_strict, table1_paper_strict_vga, sun_sweep,
+# sun_geometry_sweep, sun_geometry_sweep_followed_wall, speed_sweep, ablation, ablation_vga
+# (default: all; ablation about 10 minutes, ablation_vga about 30). --record writes the
 # results as the new recorded ones (after a change that moves them on purpose; say why). Without
 # --exe, builds and uses the Release preset, as tools/demo.sh does.
 set -euo pipefail
@@ -20,13 +20,14 @@ while [ $# -gt 0 ]; do
     --exe) exe=$(realpath "$2"); shift 2 ;;
     --threads) threads=$2; shift 2 ;;
     --record) record=1; shift ;;
-    table1 | table1_vga | sun_sweep | sun_geometry_sweep | sun_geometry_sweep_followed_wall | \
-      speed_sweep | ablation) studies+=("$1"); shift ;;
+    table1 | table1_vga | table1_paper_strict | table1_paper_strict_vga | sun_sweep | \
+      sun_geometry_sweep | sun_geometry_sweep_followed_wall | speed_sweep | ablation | \
+      ablation_vga) studies+=("$1"); shift ;;
     *) echo "tools/reproduce.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
-[ ${#studies[@]} -gt 0 ] || studies=(table1 table1_vga sun_sweep sun_geometry_sweep
-  sun_geometry_sweep_followed_wall speed_sweep ablation)
+[ ${#studies[@]} -gt 0 ] || studies=(table1 table1_vga table1_paper_strict table1_paper_strict_vga
+  sun_sweep sun_geometry_sweep sun_geometry_sweep_followed_wall speed_sweep ablation ablation_vga)
 if [ -z "$exe" ]; then
   source tools/deps.sh
   corridor_install_missing_packages
