@@ -2,13 +2,26 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace corridor::nav {
 namespace {
+
+// The window indices (ix, iy) of the cells above zero log-odds.
+std::vector<std::array<int, 2>> occupiedCells(const OccupancyGrid& grid) {
+  std::vector<std::array<int, 2>> cells;
+  for (int iy = 0; iy < grid.cellsPerSide(); ++iy) {
+    for (int ix = 0; ix < grid.cellsPerSide(); ++ix) {
+      if (grid.cellLogOdds(ix, iy) > 0.0f) cells.push_back({ix, iy});
+    }
+  }
+  return cells;
+}
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
@@ -88,43 +101,29 @@ TEST(OccupancyGrid, CellCentresAreInTheBaseFrame) {
   grid.reset({2.0, 1.0, 90.0 * kDeg});
   grid.addObstacle({1.0, 0.0});  // 1 m ahead = odometry (2, 2)
   grid.commitFrame();
-  int found = 0;
-  for (int iy = 0; iy < grid.cellsPerSide(); ++iy) {
-    for (int ix = 0; ix < grid.cellsPerSide(); ++ix) {
-      if (grid.cellLogOdds(ix, iy) <= 0.0f) continue;
-      ++found;
-      const Eigen::Vector2d c = grid.cellCentreBase(ix, iy);
-      EXPECT_NEAR(c.x(), 1.0, 0.05);
-      EXPECT_NEAR(c.y(), 0.0, 0.05);
-    }
-  }
-  EXPECT_EQ(found, 1);
+  const std::vector<std::array<int, 2>> cells = occupiedCells(grid);
+  ASSERT_EQ(cells.size(), 1u);
+  const Eigen::Vector2d c = grid.cellCentreBase(cells[0][0], cells[0][1]);
+  EXPECT_NEAR(c.x(), 1.0, 0.05);
+  EXPECT_NEAR(c.y(), 0.0, 0.05);
 }
 
 TEST(OccupancyGrid, NearestPointOfACellFacesTheRobot) {
   // Cells are 5 cm squares on the odometry frame's 5 cm lattice. The robot at (0.01, 0.02),
-  // turned 90 deg left: the cell [1.00, 1.05] x [0.00, 0.05] is nearest at its edge point
-  // (1.00, 0.02), 0.99 m to the robot's right; the robot itself sits outside its y span only by
-  // its x.
+  // turned 90 deg left; the cell [1.00, 1.05] x [0.00, 0.05] spans the robot's y, so its point
+  // nearest the robot is (1.00, 0.02) on its near edge: 0.99 m to the robot's right.
   OccupancyGrid grid;
-  const Pose2 pose{0.01, 0.02, std::numbers::pi / 2};
-  grid.reset(pose);
+  grid.reset({0.01, 0.02, std::numbers::pi / 2});
   grid.addObstacle({0.01, -1.01});  // odometry (1.02, 0.03) in the base frame
   grid.commitFrame();
-  int found = 0;
-  for (int iy = 0; iy < grid.cellsPerSide(); ++iy) {
-    for (int ix = 0; ix < grid.cellsPerSide(); ++ix) {
-      if (grid.cellLogOdds(ix, iy) <= 0.0f) continue;
-      ++found;
-      const Eigen::Vector2d near = grid.cellNearestPointBase(ix, iy);
-      EXPECT_NEAR(near.x(), 0.0, 1e-12);
-      EXPECT_NEAR(near.y(), -0.99, 1e-12);
-      const Eigen::Vector2d centre = grid.cellCentreBase(ix, iy);
-      EXPECT_NEAR(centre.x(), 0.005, 1e-12);
-      EXPECT_NEAR(centre.y(), -1.015, 1e-12);
-    }
-  }
-  EXPECT_EQ(found, 1);
+  const std::vector<std::array<int, 2>> cells = occupiedCells(grid);
+  ASSERT_EQ(cells.size(), 1u);
+  const Eigen::Vector2d near = grid.cellNearestPointBase(cells[0][0], cells[0][1]);
+  EXPECT_NEAR(near.x(), 0.0, 1e-12);
+  EXPECT_NEAR(near.y(), -0.99, 1e-12);
+  const Eigen::Vector2d centre = grid.cellCentreBase(cells[0][0], cells[0][1]);
+  EXPECT_NEAR(centre.x(), 0.005, 1e-12);
+  EXPECT_NEAR(centre.y(), -1.015, 1e-12);
 }
 
 TEST(OccupancyGrid, ValidateNamesTheField) {
