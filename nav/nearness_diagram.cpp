@@ -84,7 +84,8 @@ std::string_view name(NdTarget target) {
   return "none";
 }
 
-NearnessDiagram::NearnessDiagram(const NdParams& params) : params_(params) {
+NearnessDiagram::NearnessDiagram(const NdParams& params)
+    : params_(params), security_ahead_m_(securityDistance(params_, 0.0)) {
   params_.validate();
   const auto n = static_cast<std::size_t>(params_.sectors);
   result_.distance_m.assign(n, -1.0);
@@ -370,7 +371,7 @@ double NearnessDiagram::highSafetyDirection(NdSituation& high) const {
   const int n = params_.sectors;
   const double w = params_.discontinuityThreshold();
   // Player passes the discontinuity at the security distance straight ahead (solHSWR, nd.cc).
-  const double ds = securityDistance(params_, 0.0);
+  const double ds = security_ahead_m_;
   const NdResult& r = result_;
   // The high-safety direction of the chosen region (also the starting point of the LS laws).
   // Angles stay unwrapped (offsets from a bearing in (-pi, pi]) until the very end.
@@ -441,7 +442,7 @@ bool NearnessDiagram::insideFrontArc() const {
 void NearnessDiagram::stopWith(NdSituation situation) {
   NdResult& r = result_;
   r.situation = situation;
-  r.low_safety = r.nearest_boundary_m <= securityDistance(params_, 0.0);
+  r.low_safety = r.nearest_boundary_m <= security_ahead_m_;
   r.safety_ratio = 1.0;
   r.closest_left_sector = -1;
   r.closest_right_sector = -1;

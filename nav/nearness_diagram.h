@@ -258,6 +258,8 @@ class NearnessDiagram {
   [[nodiscard]] int prev(int s) const { return s == 0 ? params_.sectors - 1 : s - 1; }
 
   NdParams params_;
+  // d_s straight ahead, where HSWR passes a discontinuity (fixed with the parameters).
+  double security_ahead_m_ = 0.0;
   NdResult result_;
   std::vector<double> distance_sq_;
   std::vector<Eigen::Vector2d> nearest_point_;

@@ -13,9 +13,10 @@ VelocityCommand velocityLaw(const VelocityParams& params, double theta_v_rad, bo
   constexpr double kHalfPi = std::numbers::pi / 2;
   const double theta =
       std::isfinite(theta_v_rad) ? std::clamp(theta_v_rad, -kHalfPi, kHalfPi) : 0.0;
-  // d_b/d_s, capped at 1 so that low safety never drives faster than high safety.
-  const double ratio =
-      low_safety && std::isfinite(safety_ratio) ? std::clamp(safety_ratio, 0.0, 1.0) : 1.0;
+  // Eq. 9's d_b/d_s, capped at 1 so that low safety never drives faster than high safety; 1 in
+  // high safety, 0 when not finite.
+  double ratio = 1.0;
+  if (low_safety) ratio = std::isfinite(safety_ratio) ? std::clamp(safety_ratio, 0.0, 1.0) : 0.0;
   if (params.nd_motion_generator) {
     const double c = std::max(0.2, ratio);
     return {params.max_linear_mps * c * std::cos(theta),
@@ -28,9 +29,8 @@ VelocityCommand velocityLaw(const VelocityParams& params, double theta_v_rad, bo
   const double heading_factor = params.symmetric_velocity
                                     ? 1.0 - std::abs(theta) / kHalfPi
                                     : std::min(1.0, std::abs(1.0 - theta / kHalfPi));
-  double v = params.max_linear_mps * heading_factor;
-  if (low_safety) v *= std::isfinite(safety_ratio) ? ratio : 0.0;
-  return {v, params.max_angular_radps * theta / kHalfPi};
+  return {params.max_linear_mps * heading_factor * ratio,
+          params.max_angular_radps * theta / kHalfPi};
 }
 
 }  // namespace corridor::nav
