@@ -63,6 +63,7 @@ corridor_test(sim_tests
     sim/geometry/exact_box_test.cpp
     sim/geometry/solar_position_test.cpp
     sim/io/depth_export_test.cpp
+    sim/io/file_io_test.cpp
     sim/physics/corridor_solids_test.cpp
     sim/physics/drive_limiter_test.cpp
     sim/physics/pioneer_test.cpp

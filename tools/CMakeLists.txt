@@ -6,12 +6,14 @@ add_executable(corridor-sim
   corridor_sim_main.cpp
   drive_command.cpp
   frame_stats_text.cpp
+  io_failure.cpp
   navigate_command.cpp
   output_folder.cpp
   run_command.cpp
   snapshot_command.cpp
-  study_replays.cpp
   study_command.cpp
+  study_pictures.cpp
+  study_replays.cpp
   study_progress.cpp
   trial_selection.cpp
   validate_command.cpp

@@ -22,6 +22,7 @@
 #include "sim/spec/spec_error.h"
 #include "tools/cli_flags.h"
 #include "tools/frame_stats_text.h"
+#include "tools/io_failure.h"
 #include "tools/output_folder.h"
 
 namespace corridor::tools {
@@ -40,7 +41,8 @@ int runCapture(const CaptureOptions& options, std::ostream& out, std::ostream& e
     errors << e.what() << '\n';
     return 2;
   }
-  if (!makeResultFolder(options.out_dir, options.overwrite, errors)) return 2;
+  const int made = prepareResultFolder(options.out_dir, options.overwrite, errors);
+  if (made != 0) return made;
 
   sim::physics::World world(world_spec);
   std::unique_ptr<sensors::RayCaster> caster;
@@ -64,12 +66,16 @@ int runCapture(const CaptureOptions& options, std::ostream& out, std::ostream& e
   kinect.capture(*caster, T_world_base, 0, 0.0, frame);
 
   const std::filesystem::path dir(options.out_dir);
-  sim::io::writeDepthPng(frame, (dir / "depth.png").string());
-  sim::io::writeDepthPreviewPng(frame, (dir / "preview.png").string(), params.min_depth_m,
-                                params.max_depth_m);
-  sim::io::writeCloudPcd(frame, (dir / "cloud.pcd").string());
   const sensors::KinectFrameStats& s = kinect.lastStats();
-  sim::io::writeFileAtomically((dir / "stats.txt").string(), frameStatsText(s));
+  try {
+    sim::io::writeDepthPng(frame, (dir / "depth.png").string());
+    sim::io::writeDepthPreviewPng(frame, (dir / "preview.png").string(), params.min_depth_m,
+                                  params.max_depth_m);
+    sim::io::writeCloudPcd(frame, (dir / "cloud.pcd").string());
+    sim::io::writeFileAtomically((dir / "stats.txt").string(), frameStatsText(s));
+  } catch (const sim::io::IoError& e) {
+    return reportIoError("capture", e, errors);
+  }
   out << "captured " << frame.intrinsics.width << "x" << frame.intrinsics.height << " in "
       << world_spec.name << ": " << s.valid << " valid pixels ("
       << 100.0 * (1.0 - s.dropoutFraction()) << " %), " << s.sunlit << " sunlit (" << s.sunlit_kept

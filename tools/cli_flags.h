@@ -22,6 +22,15 @@ struct Subcommand {
 /// The exit status of a bad input (a flag, a file, a folder): one line on stderr names it.
 inline constexpr int kBadInput = 2;
 
+/// The exit status of a file or folder the system would not write or read (a full disk, a
+/// read-only folder, an I/O error): EX_IOERR of sysexits.h. One line on stderr names the path and
+/// the system's reason.
+inline constexpr int kIoFailure = 74;
+
+/// The exit status of a failure inside the program itself (EX_SOFTWARE of sysexits.h): an
+/// exception no command expected, reported as one line rather than an abort.
+inline constexpr int kInternalError = 70;
+
 /// A number flag that must be finite (CLI11 reads "nan" and "inf" as numbers).
 const CLI::Validator& finiteNumber();
 

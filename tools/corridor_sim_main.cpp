@@ -2,15 +2,20 @@
 // bad flags exit with status 2 and one line naming the flag.
 #include <CLI/CLI.hpp>
 
+#include <functional>
 #include <iostream>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "nav/perception.h"
 #include "sensors/kernel_paths.h"
+#include "sim/io/io_error.h"
+#include "sim/io/write_fault.h"
 #include "tools/capture_command.h"
 #include "tools/cli_flags.h"
 #include "tools/drive_command.h"
+#include "tools/io_failure.h"
 #include "tools/navigate_command.h"
 #include "tools/run_command.h"
 #include "tools/snapshot_command.h"
@@ -30,6 +35,21 @@ int runDefaultStudy(bool overwrite) {
   defaults.overwrite = overwrite;
   defaults.progress_on_terminal = tools::stderrIsTerminal();
   return tools::runStudyCommand(defaults, std::cout, std::cerr);
+}
+
+// Runs a command so that no exception leaves main: a file the system refused is its one line and
+// exit 74, anything else one line and exit 70, never an abort with a core dump.
+int runGuarded(const std::string& command, const std::function<int()>& run) {
+  try {
+    return run();
+  } catch (const corridor::sim::io::IoError& e) {
+    return tools::reportIoError(command, e, std::cerr);
+  } catch (const std::exception& e) {
+    std::cerr << "corridor-sim: " << command << ": internal error: " << e.what() << '\n';
+  } catch (...) {
+    std::cerr << "corridor-sim: " << command << ": internal error\n";
+  }
+  return tools::kInternalError;
 }
 
 }  // namespace
@@ -56,21 +76,25 @@ int main(int argc, char** argv) {
     return tools::kBadInput;
   }
   // The kernel paths are decided (and their environment variables checked) before any work, so
-  // that a bad CORRIDOR_VECTOR_ISA or CORRIDOR_EMBREE_ISA is one line, not a failed trial.
+  // that a bad CORRIDOR_VECTOR_ISA, CORRIDOR_EMBREE_ISA or CORRIDOR_TEST_FAIL_WRITE is one line,
+  // not a failed trial.
   try {
     corridor::sensors::kernelPaths();
+    corridor::sim::io::checkWriteFaultVariable();
   } catch (const std::invalid_argument& e) {
     std::cerr << "corridor-sim: " << e.what() << '\n';
     return tools::kBadInput;
   }
   corridor::nav::silencePclConsole();
-  if (app.get_subcommands().empty()) return runDefaultStudy(default_overwrite);
+  if (app.get_subcommands().empty()) {
+    return runGuarded("corridor-sim", [&] { return runDefaultStudy(default_overwrite); });
+  }
   // The top-level flag is the default job's; a subcommand has its own.
   if (default_overwrite) {
     std::cerr << "corridor-sim: --overwrite: give it after the subcommand\n";
     return tools::kBadInput;
   }
   for (const auto& subcommand : subcommands)
-    if (subcommand.flags->parsed()) return subcommand.run();
+    if (subcommand.flags->parsed()) return runGuarded(subcommand.flags->get_name(), subcommand.run);
   return tools::kBadInput;
 }

@@ -22,6 +22,7 @@
 #include "sim/spec/spec_error.h"
 #include "sim/spec/world_spec.h"
 #include "tools/cli_flags.h"
+#include "tools/io_failure.h"
 
 namespace corridor::tools {
 
@@ -71,9 +72,8 @@ int runDrive(const DriveOptions& options, std::ostream& out, std::ostream& error
   if (!options.trajectory_csv.empty()) {
     try {
       sim::io::writeFileAtomically(options.trajectory_csv, csv.str());
-    } catch (const std::exception& e) {
-      errors << options.trajectory_csv << ": cannot write the trajectory (" << e.what() << ")\n";
-      return 2;
+    } catch (const sim::io::IoError& e) {
+      return reportIoError("drive: --trajectory", e, errors);
     }
   }
 

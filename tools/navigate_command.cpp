@@ -18,6 +18,7 @@
 #include "sim/spec/robot_spec.h"
 #include "sim/spec/scenario_spec.h"
 #include "sim/spec/spec_error.h"
+#include "tools/io_failure.h"
 #include "tools/output_folder.h"
 
 namespace corridor::tools {
@@ -61,7 +62,10 @@ int navigateCommand(const NavigateOptions& o, std::ostream& out, std::ostream& e
   if (!robotSetUp(o, setup, errors)) return kBadInput;
   // A folder holding results is refused before the bag is read; with --overwrite its results are
   // removed only once the bag has been navigated, so that a bad bag leaves them as they were.
-  if (!o.overwrite && !makeResultFolder(o.out_dir, false, errors)) return kBadInput;
+  if (!o.overwrite) {
+    const int made = prepareResultFolder(o.out_dir, false, errors);
+    if (made != 0) return made;
+  }
   std::ostringstream records;
   sim::rosbag::BagNavigationCounts counts;
   try {
@@ -81,13 +85,22 @@ int navigateCommand(const NavigateOptions& o, std::ostream& out, std::ostream& e
       }
     });
     if (bag_out) bag_out->close();
-  } catch (const std::runtime_error& e) {  // BagError, or the --bag-out file's
+  } catch (const sim::io::IoError& e) {  // the --bag-out file, or the bag cannot be read
+    return reportIoError("navigate", e, errors);
+  } catch (const std::runtime_error& e) {  // BagError: not a bag, or not one it can navigate
     errors << "corridor-sim: navigate: " << e.what() << '\n';
     return kBadInput;
   }
-  if (o.overwrite && !makeResultFolder(o.out_dir, true, errors)) return kBadInput;
+  if (o.overwrite) {
+    const int made = prepareResultFolder(o.out_dir, true, errors);
+    if (made != 0) return made;
+  }
   const std::string nav_path = (std::filesystem::path(o.out_dir) / "nav.jsonl").string();
-  sim::io::writeFileAtomically(nav_path, records.str());
+  try {
+    sim::io::writeFileAtomically(nav_path, records.str());
+  } catch (const sim::io::IoError& e) {
+    return reportIoError("navigate", e, errors);
+  }
   out << counts.frames << " frames navigated";
   if (counts.without_odometry > 0) out << ", " << counts.without_odometry << " without odometry";
   out << "; wrote " << nav_path << (o.bag_out.empty() ? "" : " and " + o.bag_out) << '\n';

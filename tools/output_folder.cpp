@@ -1,11 +1,12 @@
 #include "tools/output_folder.h"
-#include "sim/io/atomic_file.h"
 
 #include <algorithm>
 #include <filesystem>
 #include <set>
 #include <string_view>
 #include <vector>
+
+#include "tools/cli_flags.h"
 
 namespace corridor::tools {
 
@@ -49,17 +50,22 @@ std::vector<std::string> resultFilesIn(const std::filesystem::path& dir) {
 
 }  // namespace
 
-bool makeOutputFolder(const std::string& dir, std::ostream& errors) {
+int createOutputFolder(const std::string& dir, std::ostream& errors) {
   std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir)) {
-    errors << "corridor-sim: --out: cannot create the folder '" << dir << "'\n";
-    return false;
+  if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec)) {
+    errors << "corridor-sim: --out: " << dir << ": is a file, not a folder\n";
+    return kBadInput;
   }
-  return true;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir, ec)) {
+    errors << "corridor-sim: --out: " << dir << ": cannot create the folder: "
+           << (ec ? ec.message() : "it is not a folder") << '\n';
+    return kIoFailure;
+  }
+  return 0;
 }
 
-bool makeResultFolder(const std::string& dir, bool overwrite, std::ostream& errors) {
+int prepareResultFolder(const std::string& dir, bool overwrite, std::ostream& errors) {
   const std::vector<std::string> files = resultFilesIn(dir);
   if (!files.empty() && !overwrite) {
     // One line however many top views a study drew: the first few names, then a count.
@@ -70,18 +76,18 @@ bool makeResultFolder(const std::string& dir, bool overwrite, std::ostream& erro
     if (files.size() > kNamed) names += " and " + std::to_string(files.size() - kNamed) + " more";
     errors << "corridor-sim: --out: '" << dir << "' already holds results (" << names
            << "); pass --overwrite to replace them\n";
-    return false;
+    return kBadInput;
   }
   for (const auto& name : files) {
     std::error_code ec;
     std::filesystem::remove(std::filesystem::path(dir) / name, ec);
     if (ec) {
-      errors << "corridor-sim: --out: cannot remove '" << dir << "/" << name
-             << "' to overwrite it: " << ec.message() << '\n';
-      return false;
+      errors << "corridor-sim: --out: " << dir << "/" << name
+             << ": cannot remove it to overwrite it: " << ec.message() << '\n';
+      return kIoFailure;
     }
   }
-  return makeOutputFolder(dir, errors);
+  return createOutputFolder(dir, errors);
 }
 
 bool outputFileWritable(const std::string& what, const std::string& path, bool overwrite,

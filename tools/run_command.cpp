@@ -6,17 +6,20 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "sim/experiment/build_identity_json.h"
 #include "sim/experiment/trial.h"
 #include "sim/experiment/trial_record_json.h"
 #include "sim/io/atomic_file.h"
+#include "sim/io/io_error.h"
 #include "sim/render/gl_canvas.h"
 #include "sim/render/trial_views.h"
 #include "sim/rosbag/trial_bag.h"
 #include "sim/spec/scenario_spec.h"
 #include "tools/cli_flags.h"
+#include "tools/io_failure.h"
 #include "tools/output_folder.h"
 #include "tools/trial_selection.h"
 
@@ -40,6 +43,41 @@ void printSummary(std::ostream& out, const sim::spec::ScenarioSpec& scenario,
       << r.mean_dropout_fraction << '\n';
 }
 
+// Writes trial.json, trajectory.csv, top.png (and chase.png for a failure) into --out; returns 0,
+// or kBadInput when OSMesa cannot draw. Throws io::IoError when a file cannot be written.
+int writeTrialFiles(const RunOptions& options, const sim::experiment::Trial& trial,
+                    std::ostream& out, std::ostream& errors) {
+  const sim::experiment::TrialRecord& r = trial.record();
+  const std::filesystem::path dir(options.out_dir);
+  // The trial's own facts, as trials.jsonl has them, and what computed them.
+  auto trial_json = nlohmann::ordered_json::parse(sim::experiment::toJsonLine(r));
+  trial_json["build"] = sim::experiment::buildIdentityJson();
+  sim::io::writeFileAtomically((dir / "trial.json").string(), trial_json.dump() + "\n");
+  std::ostringstream csv;
+  csv << std::setprecision(9) << "t_s,x_m,y_m,yaw_rad\n";
+  for (const auto& s : r.trajectory) {
+    csv << s.t_s << ',' << s.x_m << ',' << s.y_m << ',' << s.yaw_rad << '\n';
+  }
+  sim::io::writeFileAtomically((dir / "trajectory.csv").string(), csv.str());
+  // The trial stands at its end: for a failure, the chase view shows the moment it failed.
+  const bool failed = r.outcome != sim::experiment::TrialOutcome::kSuccess;
+  try {
+    sim::render::GlCanvas canvas;
+    sim::render::trialTopView(canvas, trial).writePng((dir / "top.png").string());
+    if (failed) sim::render::trialChaseView(canvas, trial).writePng((dir / "chase.png").string());
+  } catch (const sim::io::IoError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    errors << "corridor-sim: run: cannot draw the pictures: " << e.what() << '\n';
+    return kBadInput;
+  }
+  if (!options.json) {
+    out << "wrote trial.json, trajectory.csv, top.png" << (failed ? ", chase.png" : "") << " in "
+        << options.out_dir << '\n';
+  }
+  return 0;
+}
+
 }  // namespace
 
 int runTrialCommand(const RunOptions& options, std::ostream& out, std::ostream& errors) {
@@ -50,54 +88,39 @@ int runTrialCommand(const RunOptions& options, std::ostream& out, std::ostream& 
   // The bag's file first: a refused flag must not have cleared the --out folder.
   if (!options.bag_file.empty() &&
       !outputFileWritable("run: --bag", options.bag_file, options.overwrite, errors))
-    return 2;
-  if (!options.out_dir.empty() && !makeResultFolder(options.out_dir, options.overwrite, errors))
-    return 2;
+    return kBadInput;
+  if (!options.out_dir.empty()) {
+    const int made = prepareResultFolder(options.out_dir, options.overwrite, errors);
+    if (made != 0) return made;
+  }
   sim::experiment::Trial trial(scenario, selection->seed, selection->condition, selection->index);
-  const sim::experiment::TrialRecord* record = nullptr;
+  // A bag the disk refuses stops recording, not the trial: its outcome is still reported.
+  std::optional<sim::io::IoError> bag_failure;
   if (options.bag_file.empty()) {
-    record = &trial.run();
+    trial.run();
   } else {
     try {
-      record = &sim::rosbag::runTrialIntoBag(trial, options.bag_file,
-                                             {.points_every = options.bag_points_every,
-                                              .depth_in_metres = options.bag_depth == "32FC1"});
-    } catch (const std::runtime_error& e) {
-      errors << "corridor-sim: run: --bag: " << e.what() << '\n';
-      return 2;
+      sim::rosbag::runTrialIntoBag(trial, options.bag_file,
+                                   {.points_every = options.bag_points_every,
+                                    .depth_in_metres = options.bag_depth == "32FC1"});
+    } catch (const sim::io::IoError& e) {
+      if (!trial.finished()) return reportIoError("run: --bag", e, errors);  // never created
+      bag_failure = e;
     }
   }
-  const sim::experiment::TrialRecord& r = *record;
+  const sim::experiment::TrialRecord& r = trial.record();
   if (options.json) {
     out << sim::experiment::toJsonLine(r) << '\n';
   } else {
     printSummary(out, scenario, r);
   }
+  if (bag_failure) return reportIoError("run: --bag", *bag_failure, errors);
   if (!options.out_dir.empty()) {
-    const std::filesystem::path dir(options.out_dir);
-    // The trial's own facts, as trials.jsonl has them, and what computed them.
-    auto trial_json = nlohmann::ordered_json::parse(sim::experiment::toJsonLine(r));
-    trial_json["build"] = sim::experiment::buildIdentityJson();
-    sim::io::writeFileAtomically((dir / "trial.json").string(), trial_json.dump() + "\n");
-    std::ostringstream csv;
-    csv << std::setprecision(9) << "t_s,x_m,y_m,yaw_rad\n";
-    for (const auto& s : r.trajectory) {
-      csv << s.t_s << ',' << s.x_m << ',' << s.y_m << ',' << s.yaw_rad << '\n';
-    }
-    sim::io::writeFileAtomically((dir / "trajectory.csv").string(), csv.str());
-    // The trial stands at its end: for a failure, the chase view shows the moment it failed.
-    const bool failed = r.outcome != sim::experiment::TrialOutcome::kSuccess;
     try {
-      sim::render::GlCanvas canvas;
-      sim::render::trialTopView(canvas, trial).writePng((dir / "top.png").string());
-      if (failed) sim::render::trialChaseView(canvas, trial).writePng((dir / "chase.png").string());
-    } catch (const std::runtime_error& e) {
-      errors << "corridor-sim: run: cannot draw the pictures: " << e.what() << '\n';
-      return 2;
-    }
-    if (!options.json) {
-      out << "wrote trial.json, trajectory.csv, top.png" << (failed ? ", chase.png" : "") << " in "
-          << options.out_dir << '\n';
+      const int drawn = writeTrialFiles(options, trial, out, errors);
+      if (drawn != 0) return drawn;
+    } catch (const sim::io::IoError& e) {
+      return reportIoError("run", e, errors);
     }
   }
   // A failed traversal is a result, not an error: 1, apart from bad input's 2.

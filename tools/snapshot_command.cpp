@@ -14,12 +14,14 @@
 #include "sim/experiment/trial_record_json.h"
 #include "sim/io/atomic_file.h"
 #include "sim/io/depth_export.h"
+#include "sim/io/io_error.h"
 #include "sim/io/navigator_record_json.h"
 #include "sim/render/gl_canvas.h"
 #include "sim/render/trial_views.h"
 #include "sim/spec/scenario_spec.h"
 #include "tools/cli_flags.h"
 #include "tools/frame_stats_text.h"
+#include "tools/io_failure.h"
 #include "tools/output_folder.h"
 #include "tools/trial_selection.h"
 
@@ -46,20 +48,20 @@ void reportEarlyEnd(const sim::experiment::Trial& trial, double at_s, std::ostre
 
 }  // namespace
 
-bool preparePngPath(const std::string& path, std::ostream& errors) {
+int preparePngPath(const std::string& path, std::ostream& errors) {
   const std::filesystem::path p(path);
   std::string extension = p.extension().string();
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (extension != ".png" || p.filename() == ".png") {
     errors << "corridor-sim: --out: expected a file name ending in .png, got '" << path << "'\n";
-    return false;
+    return kBadInput;
   }
   if (std::filesystem::is_directory(p)) {
     errors << "corridor-sim: --out: '" << path << "' is a folder\n";
-    return false;
+    return kBadInput;
   }
   const std::filesystem::path parent = p.parent_path();
-  return parent.empty() || makeOutputFolder(parent.string(), errors);
+  return parent.empty() ? 0 : createOutputFolder(parent.string(), errors);
 }
 
 int runSnapshotCommand(const SnapshotOptions& options, std::ostream& out, std::ostream& errors) {
@@ -72,7 +74,8 @@ int runSnapshotCommand(const SnapshotOptions& options, std::ostream& out, std::o
   const auto selection =
       selectTrial("snapshot", options.scenario_file, options.condition, options.seed, errors);
   if (!selection) return 2;
-  if (!preparePngPath(options.out_file, errors)) return 2;
+  const int prepared = preparePngPath(options.out_file, errors);
+  if (prepared != 0) return prepared;
 
   sim::experiment::Trial trial(selection->scenario, selection->seed, selection->condition,
                                selection->index);
@@ -88,6 +91,8 @@ int runSnapshotCommand(const SnapshotOptions& options, std::ostream& out, std::o
                                             ? sim::render::trialTopView(canvas, trial)
                                             : sim::render::trialChaseView(canvas, trial);
     image.writePng(options.out_file);
+  } catch (const sim::io::IoError& e) {
+    return reportIoError("snapshot", e, errors);
   } catch (const std::runtime_error& e) {
     errors << "corridor-sim: snapshot: " << e.what() << '\n';
     return 2;
@@ -102,7 +107,8 @@ int runFramesCommand(const FramesOptions& options, std::ostream& out, std::ostre
   const auto selection =
       selectTrial("frames", options.scenario_file, options.condition, options.seed, errors);
   if (!selection) return 2;
-  if (!makeResultFolder(options.out_dir, options.overwrite, errors)) return 2;
+  const int made = prepareResultFolder(options.out_dir, options.overwrite, errors);
+  if (made != 0) return made;
 
   sim::experiment::Trial trial(selection->scenario, selection->seed, selection->condition,
                                selection->index);
@@ -122,6 +128,8 @@ int runFramesCommand(const FramesOptions& options, std::ostream& out, std::ostre
         (dir / "nav.json").string(),
         sim::io::navigatorRecordJson(trial.navigation(), trial.navigator().perception().result()));
     sim::io::writeFileAtomically((dir / "stats.txt").string(), trialFrameStatsText(trial));
+  } catch (const sim::io::IoError& e) {
+    return reportIoError("frames", e, errors);
   } catch (const std::runtime_error& e) {
     errors << "corridor-sim: frames: " << e.what() << '\n';
     return 2;

@@ -35,12 +35,14 @@ struct FramesOptions {
 
 /// Runs the trial to --at and writes, for the last frame the navigator processed by then:
 /// depth.png (16-bit, millimetres), cloud.pcd (camera frame), panel.png (Fig. 8-like) and
-/// nav.json (the navigator's debug record). Returns 0, or 2 for a bad input.
+/// nav.json (the navigator's debug record). Returns 0, 2 for a bad input or 74 (kIoFailure) when
+/// a file cannot be written.
 int runFramesCommand(const FramesOptions& options, std::ostream& out, std::ostream& errors);
 
 /// Checks a --out picture path: ends in ".png" and is not a folder; creates its parent folder.
-/// On failure writes one line naming --out and returns false.
-bool preparePngPath(const std::string& path, std::ostream& errors);
+/// Returns 0, or after one line naming --out the exit status (kBadInput, or kIoFailure when the
+/// folder cannot be made).
+[[nodiscard]] int preparePngPath(const std::string& path, std::ostream& errors);
 
 /// Adds `snapshot SCENARIO --out FILE [--condition --seed --view --at]` to `app`.
 Subcommand addSnapshotCommand(CLI::App& app);

@@ -27,40 +27,20 @@
 #include "sim/experiment/study_report.h"
 #include "sim/experiment/trial_record_json.h"
 #include "sim/io/atomic_file.h"
-#include "sim/render/gl_canvas.h"
-#include "sim/render/success_map.h"
-#include "sim/render/sweep_plot.h"
-#include "sim/render/trial_views.h"
+#include "sim/io/io_error.h"
 #include "sim/rosbag/trial_bag.h"
 #include "sim/spec/spec_error.h"
 #include "sim/video/trial_video.h"
 #include "tools/cli_flags.h"
+#include "tools/io_failure.h"
 #include "tools/output_folder.h"
+#include "tools/study_pictures.h"
 #include "tools/study_progress.h"
 #include "tools/study_replays.h"
 
 namespace corridor::tools {
 
 namespace {
-
-// Draws one top view per condition into `dir` and returns the report's lines linking them; adds
-// the file names to `pictures`. Throws std::runtime_error if OSMesa or a file write fails.
-std::vector<std::string> drawTopViews(const std::filesystem::path& dir,
-                                      const sim::spec::StudySpec& study,
-                                      const std::vector<sim::experiment::TrialRecord>& records,
-                                      std::vector<std::string>& pictures) {
-  std::vector<std::string> lines = {"## Top views", ""};
-  sim::render::GlCanvas canvas;
-  for (const auto& condition : study.conditions) {
-    const std::string file = "top_" + sim::render::fileStem(condition.name) + ".png";
-    sim::render::conditionTopView(canvas, study, condition, records)
-        .writePng((dir / file).string());
-    lines.insert(lines.end(),
-                 {"### " + condition.name, "", "![" + condition.name + "](" + file + ")", ""});
-    pictures.push_back(file);
-  }
-  return lines;
-}
 
 // Set by SIGINT/SIGTERM: no new trial starts, the running ones finish, the results are written.
 std::atomic<bool> g_stop_requested{false};
@@ -159,10 +139,13 @@ int trialsToRun(const PreparedStudy& p) {
 }
 
 // Runs the missing trials, appending each to the folder's journal and to `timing`'s trials.
+// Counts in `journaled` the trials the journal took; throws io::IoError, after the running trials
+// have finished, when it takes one no more.
 std::vector<sim::experiment::TrialRecord> runMissingTrials(const PreparedStudy& p,
                                                            sim::experiment::StudyFolder& folder,
                                                            int threads, bool terminal,
                                                            nlohmann::ordered_json& timing,
+                                                           std::size_t& journaled,
                                                            std::ostream& errors) {
   std::set<std::pair<std::string, int>> done;
   for (const auto& r : p.previous) done.insert({r.condition, r.trial});
@@ -182,14 +165,18 @@ std::vector<sim::experiment::TrialRecord> runMissingTrials(const PreparedStudy& 
   run.stop = &g_stop_requested;
   run.progress = [&](const sim::experiment::TrialRecord& r, double seconds) {
     folder.append(r);
+    ++journaled;
     progress.trialDone(r, elapsed_s());
     per_trial.push_back(
         {{"condition", r.condition}, {"trial", r.trial}, {"wall_s", seconds}, {"sim_s", r.time_s}});
   };
   std::vector<sim::experiment::TrialRecord> fresh;
-  {
+  try {
     const StopOnSignal stop_on_signal;
     fresh = sim::experiment::runStudy(p.study, run);
+  } catch (...) {
+    progress.finish();
+    throw;
   }
   progress.finish();
   timing["total_wall_s"] = elapsed_s();
@@ -197,67 +184,9 @@ std::vector<sim::experiment::TrialRecord> runMissingTrials(const PreparedStudy& 
   return fresh;
 }
 
-// A map study's success map (success_map.png, .svg, .pdf) in `dir`, and the report's lines
-// linking it; nothing for another study or one whose mapped conditions have no trials yet.
-std::vector<std::string> drawSuccessMap(const std::filesystem::path& dir,
-                                        const sim::experiment::StudyDescription& description,
-                                        const sim::spec::StudySpec& study,
-                                        const std::vector<sim::experiment::TrialRecord>& records) {
-  std::map<std::string, sim::spec::MapPoint> points;
-  for (const auto& c : study.conditions) {
-    if (c.map_point) points[c.name] = *c.map_point;
-  }
-  const auto summaries = sim::experiment::summariseStudy(description, records);
-  const auto cells = sim::render::successMapCells(summaries, points);
-  if (study.map_x_axis.empty() || cells.empty()) return {};
-  sim::render::writeSuccessMap(cells, description.name + ": success rate", study.map_x_axis,
-                               study.map_y_axis, sim::render::paperContourLevel(summaries, points),
-                               (dir / "success_map").string());
-  return {
-      "",
-      "![success rate over " + study.map_x_axis + " and " + study.map_y_axis + "](success_map.png)",
-      "",
-      "The map for a paper: [success_map.pdf](success_map.pdf), "
-      "[success_map.svg](success_map.svg)."};
-}
-
-// The pictures of a study's results, drawn into `dir`, and the report's lines linking them: the
-// sweep plot (for a sweep), the success map (for a map) and one top view per condition. A top view
-// that cannot be drawn is one line on `errors` and no pictures but the plot.
-std::vector<std::string> drawStudyPictures(const std::filesystem::path& dir,
-                                           const sim::experiment::StudyDescription& description,
-                                           const sim::spec::StudySpec* study,
-                                           const std::vector<sim::experiment::TrialRecord>& records,
-                                           std::vector<std::string>& pictures,
-                                           const std::string& command, std::ostream& errors) {
-  std::vector<std::string> lines;
-  // A shard that owns no trial of any condition has no point to draw.
-  const auto points =
-      sim::render::sweepPoints(sim::experiment::summariseStudy(description, records));
-  const bool plot = !description.sweep_axis.empty() && !points.empty();
-  if (plot) {
-    sim::render::writeSweepPlot(points, description.name + ": success rate", description.sweep_axis,
-                                (dir / "sweep").string());
-    lines.push_back("![success rate against " + description.sweep_axis + "](sweep.png)");
-    lines.push_back("");
-    lines.push_back("The plot for a paper: [sweep.pdf](sweep.pdf), [sweep.svg](sweep.svg).");
-  }
-  if (study == nullptr) return lines;
-  const std::vector<std::string> map_lines = drawSuccessMap(dir, description, *study, records);
-  lines.insert(lines.end(), map_lines.begin(), map_lines.end());
-  try {
-    auto top_views = drawTopViews(dir, *study, records, pictures);
-    if (plot) lines.push_back("");
-    lines.insert(lines.end(), top_views.begin(), top_views.end());
-  } catch (const std::exception& e) {
-    errors << "corridor-sim: " << command << e.what() << '\n';
-    pictures.clear();
-  }
-  return lines;
-}
-
-// The trials --bags and --videos ask for, replayed into bag_*.bag and video_*.mp4.
-bool replayIntoFiles(const sim::spec::StudySpec& study,
+// The trials --bags and --videos ask for, replayed into bag_*.bag and video_*.mp4; the exit
+// status (0 when all were written).
+int replayIntoFiles(const sim::spec::StudySpec& study,
                      const std::vector<sim::experiment::TrialRecord>& records,
                      const StudyOptions& options, const std::filesystem::path& dir,
                      std::ostream& out, std::ostream& errors) {
@@ -270,29 +199,78 @@ bool replayIntoFiles(const sim::spec::StudySpec& study,
       [](sim::experiment::Trial & trial, const std::string& path) -> const auto& {
     return sim::video::runTrialIntoVideo(trial, path);
   };
-  return replayStudyTrials(study, records, replayChoice(options.bags), dir, "bag", "bag", "--bags",
-                           into_bag, out, errors) &&
-         replayStudyTrials(study, records, replayChoice(options.videos), dir, "video", "mp4",
+  const int bags = replayStudyTrials(study, records, replayChoice(options.bags), dir, "bag", "bag",
+                                     "--bags", into_bag, out, errors);
+  if (bags != 0) return bags;
+  return replayStudyTrials(study, records, replayChoice(options.videos), dir, "video", "mp4",
                            "--videos", into_video, out, errors);
+}
+
+// A study stopped by a file it could not write: its line, saying what the folder keeps and how
+// to finish it once the disk takes files again.
+int stoppedByIoError(const sim::io::IoError& e, std::size_t kept, const std::string& dir,
+                     std::ostream& errors) {
+  errors << "corridor-sim: study: " << e.what() << "; " << kept
+         << " trials kept in the journal; free space and run: corridor-sim study --resume " << dir
+         << '\n';
+  return kIoFailure;
+}
+
+// What the study's results are in `out` once written: the files and the pictures drawn.
+void printWritten(const std::string& dir, const StudyPictures& pictures, std::ostream& out) {
+  out << "wrote trials.jsonl, summary.csv, report.md, study.json, timing.json";
+  for (const auto& file : pictures.written) out << ", " << file;
+  out << " in " << dir << '\n';
+}
+
+// Writes a finished run's records, pictures, report and timing, then removes the journal;
+// returns the exit status.
+int writeResults(PreparedStudy& p, const std::vector<sim::experiment::TrialRecord>& records,
+                 const nlohmann::ordered_json& timing, std::ostream& out, std::ostream& errors) {
+  const std::filesystem::path dir(p.asked.out_dir);
+  const auto& description = p.folder->description();
+  StudyPictures pictures;
+  try {
+    // Records before pictures: a disk that fills while drawing keeps every trial's result.
+    sim::experiment::writeStudyRecords(dir, description, records);
+    pictures = drawStudyPictures(dir, description, &p.study, records, "study", errors);
+    sim::experiment::writeStudyReport(dir, description, records, pictures.report_lines);
+    sim::io::writeFileAtomically((dir / "timing.json").string(), timing.dump(2) + "\n");
+    p.folder->finish();
+  } catch (const sim::io::IoError& e) {
+    return stoppedByIoError(e, records.size(), p.asked.out_dir, errors);
+  }
+  int successes = 0;
+  for (const auto& r : records) successes += r.outcome == sim::experiment::TrialOutcome::kSuccess;
+  out << p.study.name << ": " << successes << " of " << records.size() << " trials succeeded\n";
+  printWritten(p.asked.out_dir, pictures, out);
+  if (!pictures.missing.empty()) {
+    errors << "corridor-sim: study: pictures not written: " << missingPicturesText(pictures)
+           << '\n';
+    return kIoFailure;
+  }
+  return pictures.drawing_failed ? kBadInput : 0;
 }
 
 }  // namespace
 
 int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream& errors) {
   auto prepared = prepareStudy(options, errors);
-  if (!prepared) return 2;
+  if (!prepared) return kBadInput;
   PreparedStudy& p = *prepared;
   const bool resuming = p.folder.has_value();
-  const std::filesystem::path dir(p.asked.out_dir);
   if (resuming) {
     try {
       p.previous = p.folder->finishedTrials(p.study, out);
+    } catch (const sim::io::IoError& e) {
+      return reportIoError("study: --resume", e, errors);
     } catch (const std::exception& e) {
       errors << "corridor-sim: --resume: " << e.what() << '\n';
-      return 2;
+      return kBadInput;
     }
-  } else if (!makeResultFolder(p.asked.out_dir, options.overwrite, errors)) {
-    return 2;
+  } else {
+    const int made = prepareResultFolder(p.asked.out_dir, options.overwrite, errors);
+    if (made != 0) return made;
   }
   const int threads = options.threads > 0
                           ? options.threads
@@ -305,48 +283,46 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
   timing["build"] = sim::experiment::buildIdentityJson();
   timing["threads"] = threads;
   timing["resumed"] = resuming;
-  std::vector<sim::experiment::TrialRecord> fresh;
-  try {
-    if (!resuming) {
+  if (!resuming) {
+    try {
       p.folder.emplace(sim::experiment::StudyFolder::create(
-          dir, sim::experiment::describeStudy(p.study, p.asked.study_file, p.shard, p.shards)));
+          p.asked.out_dir,
+          sim::experiment::describeStudy(p.study, p.asked.study_file, p.shard, p.shards)));
+    } catch (const sim::io::IoError& e) {
+      return reportIoError("study", e, errors);
     }
-    fresh = runMissingTrials(p, *p.folder, threads, options.progress_on_terminal, timing, errors);
+  }
+  std::vector<sim::experiment::TrialRecord> fresh;
+  std::size_t journaled = 0;
+  try {
+    fresh = runMissingTrials(p, *p.folder, threads, options.progress_on_terminal, timing,
+                             journaled, errors);
+  } catch (const sim::io::IoError& e) {
+    return stoppedByIoError(e, p.previous.size() + journaled, p.asked.out_dir, errors);
   } catch (const std::exception& e) {
     errors << "corridor-sim: study: " << e.what() << '\n';
-    return 2;
+    return kBadInput;
   }
-  const auto& description = p.folder->description();
-  const auto records = sim::experiment::mergeTrials({p.previous, fresh}, description.conditions);
-  std::vector<std::string> pictures;
-  const auto report_lines = drawStudyPictures(dir, description, &p.study, records, pictures,
-                                              "study: cannot draw the top views: ", errors);
-  p.folder->finish(records, report_lines);
-  sim::io::writeFileAtomically((dir / "timing.json").string(), timing.dump(2) + "\n");
-  int successes = 0;
-  for (const auto& r : records) successes += r.outcome == sim::experiment::TrialOutcome::kSuccess;
-  out << p.study.name << ": " << successes << " of " << records.size() << " trials succeeded\n";
-  out << "wrote trials.jsonl, summary.csv, report.md, study.json, timing.json";
-  if (!p.study.sweep_axis.empty()) out << ", sweep.png, sweep.svg, sweep.pdf";
-  if (!p.study.map_x_axis.empty()) out << ", success_map.png, success_map.svg, success_map.pdf";
-  for (const auto& file : pictures) out << ", " << file;
-  out << " in " << p.asked.out_dir << '\n';
-  if (!g_stop_requested.load() && !replayIntoFiles(p.study, records, options, dir, out, errors))
-    return 2;
+  const auto records =
+      sim::experiment::mergeTrials({p.previous, fresh}, p.folder->description().conditions);
+  const int written = writeResults(p, records, timing, out, errors);
+  if (written == kIoFailure) return written;
   if (g_stop_requested.load()) {
     out << "stopped before the end: " << records.size() << " of "
         << records.size() + static_cast<std::size_t>(total) - fresh.size()
         << " trials done; finish with: corridor-sim study --resume " << p.asked.out_dir << '\n';
     return 128 + g_stop_signal.load();
   }
-  return pictures.size() == p.study.conditions.size() ? 0 : 2;
+  const int replayed = replayIntoFiles(p.study, records, options, p.asked.out_dir, out, errors);
+  return replayed != 0 ? replayed : written;
 }
 
 int runMergeCommand(const std::vector<std::string>& shard_dirs, const std::string& out_dir,
                     bool overwrite, std::ostream& out, std::ostream& errors) {
   try {
     const auto merged = sim::experiment::readShards({shard_dirs.begin(), shard_dirs.end()});
-    if (!makeResultFolder(out_dir, overwrite, errors)) return 2;
+    const int made = prepareResultFolder(out_dir, overwrite, errors);
+    if (made != 0) return made;
     // The shards' top views each hold their own trials: draw them again over all of them, when
     // the study file is still where it was run from.
     std::optional<sim::spec::StudySpec> study;
@@ -358,17 +334,23 @@ int runMergeCommand(const std::vector<std::string>& shard_dirs, const std::strin
         errors << "corridor-sim: merge: no top views: " << e.what() << '\n';
       }
     }
-    std::vector<std::string> pictures;
-    const auto report_lines =
-        drawStudyPictures(out_dir, merged.description, study ? &*study : nullptr, merged.trials,
-                          pictures, "merge: no top views: ", errors);
-    sim::experiment::writeStudyResults(out_dir, merged.description, merged.trials, report_lines);
+    sim::experiment::writeStudyRecords(out_dir, merged.description, merged.trials);
+    const StudyPictures pictures = drawStudyPictures(
+        out_dir, merged.description, study ? &*study : nullptr, merged.trials, "merge", errors);
+    sim::experiment::writeStudyReport(out_dir, merged.description, merged.trials,
+                                      pictures.report_lines);
     out << "merged " << merged.trials.size() << " trials from " << shard_dirs.size()
-        << " folders into " << out_dir << (pictures.empty() ? "" : " with top views") << '\n';
-    return 0;
+        << " folders into " << out_dir << (pictures.written.empty() ? "" : " with pictures")
+        << '\n';
+    if (pictures.missing.empty()) return 0;
+    errors << "corridor-sim: merge: pictures not written: " << missingPicturesText(pictures)
+           << '\n';
+    return kIoFailure;
+  } catch (const sim::io::IoError& e) {
+    return reportIoError("merge", e, errors);
   } catch (const std::exception& e) {
     errors << "corridor-sim: merge: " << e.what() << '\n';
-    return 2;
+    return kBadInput;
   }
 }
 

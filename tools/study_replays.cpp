@@ -4,6 +4,9 @@
 
 #include "sim/experiment/study.h"
 #include "sim/experiment/trial_record_json.h"
+#include "sim/io/io_error.h"
+#include "tools/cli_flags.h"
+#include "tools/io_failure.h"
 
 namespace corridor::tools {
 
@@ -25,7 +28,7 @@ ReplayChoice replayChoice(const std::string& name) {
   return ReplayChoice::kNone;
 }
 
-bool replayStudyTrials(const sim::spec::StudySpec& study,
+int replayStudyTrials(const sim::spec::StudySpec& study,
                        const std::vector<sim::experiment::TrialRecord>& records, ReplayChoice which,
                        const std::filesystem::path& dir, const std::string& prefix,
                        const std::string& extension, const std::string& flag,
@@ -37,7 +40,7 @@ bool replayStudyTrials(const sim::spec::StudySpec& study,
     if (condition == nullptr) {
       errors << "corridor-sim: " << flag << ": the study has no condition '" << record.condition
              << "'\n";
-      return false;
+      return kBadInput;
     }
     // Condition names are single words without slashes (the study loader's rule).
     const std::string path = (dir / (prefix + "_" + record.condition + "_" +
@@ -51,16 +54,18 @@ bool replayStudyTrials(const sim::spec::StudySpec& study,
         std::filesystem::remove(path);
         errors << "corridor-sim: " << flag << ": " << path
                << ": the replayed trial differs from the study's record\n";
-        return false;
+        return kBadInput;
       }
+    } catch (const sim::io::IoError& e) {
+      return reportIoError("study: " + flag, e, errors);
     } catch (const std::runtime_error& e) {
       errors << "corridor-sim: " << flag << ": " << e.what() << '\n';
-      return false;
+      return kBadInput;
     }
     out << "wrote " << path << " (" << record.condition << " #" << record.trial << ", "
         << record.outcome << ")\n";
   }
-  return true;
+  return 0;
 }
 
 }  // namespace corridor::tools

@@ -25,9 +25,9 @@ using TrialRecorder =
 /// Replays the chosen trials of a finished study, each exactly as the study ran it (its condition,
 /// index and seed), through `recorder` into `dir`/PREFIX_CONDITION_INDEX.EXTENSION. Each replay's
 /// record must equal the study's, byte for byte, or its file is removed and refused (it would not
-/// show the trial the study judged). Writes one line per file to `out`; returns false after one
-/// line on `errors` (naming `flag`).
-bool replayStudyTrials(const sim::spec::StudySpec& study,
+/// show the trial the study judged). Writes one line per file to `out`; returns 0, or the exit
+/// status after one line on `errors` naming `flag` (kIoFailure when a file cannot be written).
+[[nodiscard]] int replayStudyTrials(const sim::spec::StudySpec& study,
                        const std::vector<sim::experiment::TrialRecord>& records, ReplayChoice which,
                        const std::filesystem::path& dir, const std::string& prefix,
                        const std::string& extension, const std::string& flag,

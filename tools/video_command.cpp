@@ -10,6 +10,7 @@
 
 #include "sim/experiment/trial.h"
 #include "sim/video/trial_video.h"
+#include "tools/io_failure.h"
 #include "tools/output_folder.h"
 #include "tools/trial_selection.h"
 
@@ -49,6 +50,14 @@ int videoCommand(const VideoOptions& o, std::ostream& out, std::ostream& errors)
     out << "wrote " << o.out_file << ": " << r.outcome << " at " << std::fixed
         << std::setprecision(2) << r.time_s << " s, " << o.view << " view at " << o.fps << " fps\n";
     return r.outcome == sim::experiment::TrialOutcome::kSuccess ? 0 : 1;
+  } catch (const sim::io::IoError& e) {
+    // A video that failed on the way is gone, but the trial ran to its end: its outcome first.
+    if (trial.finished()) {
+      const auto& r = trial.record();
+      out << "no video: " << r.outcome << " at " << std::fixed << std::setprecision(2)
+          << r.time_s << " s\n";
+    }
+    return reportIoError("video", e, errors);
   } catch (const std::runtime_error& e) {
     errors << "corridor-sim: video: " << e.what() << '\n';
     return kBadInput;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <exception>
 #include <mutex>
 #include <thread>
 
@@ -57,19 +58,32 @@ std::vector<TrialRecord> runStudy(const spec::StudySpec& study, const StudyRunOp
   std::vector<char> ran(jobs.size(), 0);
   std::atomic<std::size_t> next{0};
   std::mutex progress_mutex;
-  auto stopped = [&] { return options.stop != nullptr && options.stop->load(); };
+  // The first exception of any worker (a trial's or the progress callback's, such as a journal
+  // that cannot be written): no further trial starts, and it is thrown once all have joined.
+  std::exception_ptr failure;
+  std::atomic<bool> failed{false};
+  auto stopped = [&] { return failed.load() || (options.stop != nullptr && options.stop->load()); };
+  auto runJob = [&](std::size_t j) {
+    const auto start = std::chrono::steady_clock::now();
+    Trial trial(trialScenario(study, *jobs[j].condition, jobs[j].index), jobs[j].seed,
+                jobs[j].condition->name, jobs[j].index);
+    records[j] = trial.run();
+    ran[j] = 1;
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (options.progress) {
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      options.progress(records[j], seconds);
+    }
+  };
   auto worker = [&] {
     for (std::size_t j = next++; j < jobs.size() && !stopped(); j = next++) {
-      const auto start = std::chrono::steady_clock::now();
-      Trial trial(trialScenario(study, *jobs[j].condition, jobs[j].index), jobs[j].seed,
-                  jobs[j].condition->name, jobs[j].index);
-      records[j] = trial.run();
-      ran[j] = 1;
-      const double seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (options.progress) {
+      try {
+        runJob(j);
+      } catch (...) {
         const std::lock_guard<std::mutex> lock(progress_mutex);
-        options.progress(records[j], seconds);
+        if (!failure) failure = std::current_exception();
+        failed.store(true);
       }
     }
   };
@@ -78,6 +92,7 @@ std::vector<TrialRecord> runStudy(const spec::StudySpec& study, const StudyRunOp
   for (int t = 0; t < extra; ++t) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
   std::vector<TrialRecord> finished;  // jobs were listed in canonical order
   finished.reserve(records.size());
   for (std::size_t j = 0; j < records.size(); ++j) {

@@ -40,7 +40,8 @@ struct StudyRunOptions {
 
 /// Runs the study's trials that `options` selects and returns the records of those that ran to
 /// their end, in canonical order (conditions as listed, then trial index): the same bytes for
-/// any thread count.
+/// any thread count. If a trial or the progress callback throws, no further trial starts, the
+/// running ones finish and the first exception is thrown.
 std::vector<TrialRecord> runStudy(const spec::StudySpec& study, const StudyRunOptions& options);
 
 /// Runs the trials of the study that shard `shard` of `shards` owns (index % shards == shard) on

@@ -9,6 +9,8 @@
 #include "sim/experiment/study_merge.h"
 #include "sim/experiment/trial_record_json.h"
 #include "sim/io/atomic_file.h"
+#include "sim/io/io_error.h"
+#include "sim/io/read_file.h"
 
 namespace corridor::sim::experiment {
 
@@ -69,10 +71,14 @@ std::string studyJson(const StudyDescription& d) {
 }
 
 StudyDescription readStudyJson(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in)
+  std::string text;
+  try {
+    text = io::readFile(path.string());
+  } catch (const io::IoError& e) {
+    if (!e.missing()) throw;
     throw std::runtime_error(path.string() + ": cannot read (is this a study output folder?)");
-  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(in, nullptr, false);
+  }
+  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object())
     throw std::runtime_error(path.string() + ": not valid JSON");
   StudyDescription d;
@@ -109,26 +115,35 @@ std::vector<ConditionSummary> summariseStudy(const StudyDescription& d,
   return summarise(records, d.conditions, d.paper, d.sweep_values, d.baselines);
 }
 
-void writeStudyResults(const fs::path& dir, const StudyDescription& d,
-                       const std::vector<TrialRecord>& records,
-                       const std::vector<std::string>& report_lines) {
+void writeStudyRecords(const fs::path& dir, const StudyDescription& d,
+                       const std::vector<TrialRecord>& records) {
   std::string lines;
   for (const auto& r : records) lines += toJsonLine(r) + "\n";
   io::writeFileAtomically((dir / "trials.jsonl").string(), lines);
-  const auto summaries = summariseStudy(d, records);
-  io::writeFileAtomically((dir / "summary.csv").string(), summaryCsv(summaries));
-  io::writeFileAtomically((dir / "report.md").string(),
-                          reportMarkdown(d.name, summaries, report_lines, d.sweep_axis,
-                                         failedStopsMarkdown(records, d.conditions, d.corridors)));
+  io::writeFileAtomically((dir / "summary.csv").string(), summaryCsv(summariseStudy(d, records)));
   io::writeFileAtomically((dir / "study.json").string(), studyJson(d));
 }
 
-StudyFolder::StudyFolder(fs::path dir, StudyDescription description, bool append_to_journal)
-    : dir_(std::move(dir)), description_(std::move(description)) {
-  journal_.open(dir_ / kJournal,
-                append_to_journal ? std::ios::binary | std::ios::app : std::ios::binary);
-  if (!journal_) throw std::runtime_error((dir_ / kJournal).string() + ": cannot write");
+void writeStudyReport(const fs::path& dir, const StudyDescription& d,
+                      const std::vector<TrialRecord>& records,
+                      const std::vector<std::string>& report_lines) {
+  io::writeFileAtomically((dir / "report.md").string(),
+                          reportMarkdown(d.name, summariseStudy(d, records), report_lines,
+                                         d.sweep_axis,
+                                         failedStopsMarkdown(records, d.conditions, d.corridors)));
 }
+
+void writeStudyResults(const fs::path& dir, const StudyDescription& d,
+                       const std::vector<TrialRecord>& records,
+                       const std::vector<std::string>& report_lines) {
+  writeStudyRecords(dir, d, records);
+  writeStudyReport(dir, d, records, report_lines);
+}
+
+StudyFolder::StudyFolder(fs::path dir, StudyDescription description, bool append_to_journal)
+    : dir_(std::move(dir)),
+      description_(std::move(description)),
+      journal_((dir_ / kJournal).string(), append_to_journal) {}
 
 StudyFolder StudyFolder::create(const fs::path& dir, StudyDescription description) {
   // study.json first, so that a run killed at any moment can be resumed.
@@ -160,7 +175,8 @@ std::vector<TrialRecord> StudyFolder::finishedTrials(const spec::StudySpec& stud
     bool dropped = false;
     for (auto& r : readTrialsJournal((dir_ / kJournal).string(), dropped))
       all.push_back(std::move(r));
-    if (dropped) notes << "ignored the last journal line, cut short when the run was stopped\n";
+    if (dropped || journal_.cutTornRecord())
+      notes << "ignored the last journal line, cut short when the run was stopped\n";
   }
   const auto [shard, shards] = parseShard(description_.shard);
   std::vector<std::string> order;
@@ -182,13 +198,16 @@ std::vector<TrialRecord> StudyFolder::finishedTrials(const spec::StudySpec& stud
   return mergeTrials({records}, order);
 }
 
-void StudyFolder::append(const TrialRecord& record) { appendTrialLine(journal_, record); }
+void StudyFolder::append(const TrialRecord& record) { journal_.append(toJsonLine(record) + '\n'); }
 
-void StudyFolder::finish(const std::vector<TrialRecord>& records,
-                         const std::vector<std::string>& report_lines) {
-  writeStudyResults(dir_, description_, records, report_lines);
+void StudyFolder::finish() {
   journal_.close();
-  fs::remove(dir_ / kJournal);
+  std::error_code ec;
+  fs::remove(dir_ / kJournal, ec);
+  if (ec) {
+    throw io::IoError((dir_ / kJournal).string(), "cannot remove the journal", ec.value(),
+                      ec.message());
+  }
 }
 
 MergedShards readShards(const std::vector<fs::path>& dirs) {

@@ -3,7 +3,6 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <ostream>
 #include <string>
@@ -12,6 +11,7 @@
 #include "sim/experiment/failed_stops.h"
 #include "sim/experiment/study_report.h"
 #include "sim/experiment/trial_record.h"
+#include "sim/io/line_journal.h"
 #include "sim/spec/study_spec.h"
 
 namespace corridor::sim::experiment {
@@ -42,15 +42,26 @@ struct StudyDescription {
 /// study.json's text for `description`.
 [[nodiscard]] std::string studyJson(const StudyDescription& description);
 
-/// Reads a study.json; throws std::runtime_error naming the file when it is missing or not one.
+/// Reads a study.json; throws std::runtime_error naming the file when it is missing or not one,
+/// io::IoError when it is there but cannot be read.
 [[nodiscard]] StudyDescription readStudyJson(const std::filesystem::path& path);
 
 /// The per-condition summaries of `records` as the description's report gives them.
 [[nodiscard]] std::vector<ConditionSummary> summariseStudy(const StudyDescription& description,
                                                            const std::vector<TrialRecord>& records);
 
-/// Writes a study's results into `dir`, each file atomically: trials.jsonl, summary.csv,
-/// report.md (with `report_lines` after the tables, e.g. links to pictures) and study.json.
+/// Writes a study's records into `dir`, each file atomically: trials.jsonl, summary.csv and
+/// study.json. Throws io::IoError.
+void writeStudyRecords(const std::filesystem::path& dir, const StudyDescription& description,
+                       const std::vector<TrialRecord>& records);
+
+/// Writes a study's report.md into `dir` atomically, with `report_lines` after the tables (links
+/// to the pictures drawn). Throws io::IoError.
+void writeStudyReport(const std::filesystem::path& dir, const StudyDescription& description,
+                      const std::vector<TrialRecord>& records,
+                      const std::vector<std::string>& report_lines);
+
+/// Writes a study's results: its records, then its report (the pictures, when any, go between).
 void writeStudyResults(const std::filesystem::path& dir, const StudyDescription& description,
                        const std::vector<TrialRecord>& records,
                        const std::vector<std::string>& report_lines);
@@ -64,7 +75,7 @@ class StudyFolder {
   static constexpr const char* kJournal = "trials.journal.jsonl";
 
   /// Starts a study in `dir`, an existing folder without results: writes study.json and opens an
-  /// empty journal. Throws std::runtime_error when a file cannot be written.
+  /// empty journal. Throws io::IoError when a file cannot be written.
   [[nodiscard]] static StudyFolder create(const std::filesystem::path& dir,
                                           StudyDescription description);
 
@@ -85,20 +96,20 @@ class StudyFolder {
   [[nodiscard]] std::vector<TrialRecord> finishedTrials(const spec::StudySpec& study,
                                                         std::ostream& notes) const;
 
-  /// Appends a finished trial to the journal, flushed; not thread-safe (one caller at a time).
+  /// Appends a finished trial to the journal; not thread-safe (one caller at a time). Throws
+  /// io::IoError when it cannot, leaving the journal with its earlier trials whole.
   void append(const TrialRecord& record);
 
-  /// Writes the results (writeStudyResults) of `records`, every trial of the folder, then
-  /// removes the journal, which trials.jsonl now holds.
-  void finish(const std::vector<TrialRecord>& records,
-              const std::vector<std::string>& report_lines);
+  /// Closes the journal and removes it, once trials.jsonl and the report hold every trial of the
+  /// folder. Throws io::IoError.
+  void finish();
 
  private:
   StudyFolder(std::filesystem::path dir, StudyDescription description, bool append_to_journal);
 
   std::filesystem::path dir_;
   StudyDescription description_;
-  std::ofstream journal_;
+  io::LineJournal journal_;
 };
 
 /// Shard folders read for merging: their common description (shard "merged") and every trial

@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "sim/io/read_file.h"
+
 namespace corridor::sim::experiment {
 namespace {
 
@@ -198,11 +200,7 @@ TrialRecord trialRecordFromJson(const std::string& line) {
 namespace {
 
 std::vector<TrialRecord> readTrialLines(const std::string& path, bool* dropped_truncated_line) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open for reading");
-  const std::string contents((std::istreambuf_iterator<char>(in)),
-                             std::istreambuf_iterator<char>());
-  if (in.bad()) throw std::runtime_error(path + ": read failed");
+  const std::string contents = io::readFile(path);
 
   std::vector<TrialRecord> records;
   std::size_t begin = 0;
@@ -243,16 +241,6 @@ std::vector<TrialRecord> readTrialsJsonl(const std::string& path) {
 std::vector<TrialRecord> readTrialsJournal(const std::string& path, bool& dropped_truncated_line) {
   dropped_truncated_line = false;
   return readTrialLines(path, &dropped_truncated_line);
-}
-
-void appendTrialLine(std::ofstream& out, const TrialRecord& record) {
-  const std::string line = toJsonLine(record) + '\n';
-  out.write(line.data(), static_cast<std::streamsize>(line.size()));
-  out.flush();
-  if (!out) {
-    throw std::runtime_error("writing the record of trial " + record.condition + "/" +
-                             std::to_string(record.trial) + " failed");
-  }
 }
 
 }  // namespace corridor::sim::experiment

@@ -1,6 +1,5 @@
 #pragma once
 
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -27,18 +26,14 @@ namespace corridor::sim::experiment {
 
 /// Reads a JSON-lines file of trial records. An empty file gives none; a missing final newline is
 /// fine if the last line parses. Throws std::runtime_error as `PATH:LINE: problem` on a bad line
-/// (a truncated last line, as an interrupted run leaves, is named as such), or if the file cannot
-/// be read.
+/// (a truncated last line, as an interrupted run leaves, is named as such), and io::IoError if
+/// the file cannot be read.
 [[nodiscard]] std::vector<TrialRecord> readTrialsJsonl(const std::string& path);
 
-/// Reads a journal that appendTrialLine wrote, as readTrialsJsonl does, except that a truncated
+/// Reads a study's journal (StudyFolder::append), as readTrialsJsonl does, except that a truncated
 /// last line (the one being written when the run was killed) is dropped and reported through
 /// `dropped_truncated_line` instead of failing.
 [[nodiscard]] std::vector<TrialRecord> readTrialsJournal(const std::string& path,
                                                          bool& dropped_truncated_line);
-
-/// Appends the record's line and a newline and flushes, so that a run killed mid-study loses at
-/// most the line being written. Throws std::runtime_error if the stream fails.
-void appendTrialLine(std::ofstream& out, const TrialRecord& record);
 
 }  // namespace corridor::sim::experiment

@@ -18,7 +18,8 @@ enum class DepthPngScale { kMillimetre, kTum5000 };
 [[nodiscard]] float depthFromSample16(std::uint16_t sample, DepthPngScale scale);
 
 /// Writes the frame as a 16-bit grey PNG, 0 where invalid; depths beyond 16 bits are written as 0.
-/// The file appears whole or not at all (written beside, then renamed). Throws std::runtime_error.
+/// The file appears whole or not at all (written beside, then renamed). Throws IoError when it
+/// cannot be written.
 void writeDepthPng(const nav::DepthFrame& frame, const std::string& path,
                    DepthPngScale scale = DepthPngScale::kMillimetre);
 
@@ -31,8 +32,8 @@ void writeDepthPreviewPng(const nav::DepthFrame& frame, const std::string& path,
 nav::DepthFrame readDepthPng(const std::string& path, const nav::CameraIntrinsics& intrinsics,
                              DepthPngScale scale = DepthPngScale::kMillimetre);
 
-/// Writes the valid pixels as a point cloud in the camera optical frame, binary PCD (via PCL),
-/// whole or not at all. Throws std::runtime_error.
+/// Writes the valid pixels as a point cloud in the camera optical frame, binary PCD (PCL's header
+/// and layout), whole or not at all. Throws IoError when it cannot be written.
 void writeCloudPcd(const nav::DepthFrame& frame, const std::string& path);
 
 }  // namespace corridor::sim::io

@@ -3,12 +3,32 @@
 #include <pcl/point_types.h>
 
 #include <cmath>
-#include <filesystem>
-#include <stdexcept>
+#include <cstring>
 
+#include "sim/io/atomic_file.h"
 #include "sim/io/depth_export.h"
 
 namespace corridor::sim::io {
+
+namespace {
+
+// The binary PCD file of `cloud` as PCL's savePCDFileBinary lays it out (its header, then x, y
+// and z of each point without the padding), in memory: PCL's writer maps the file and reports a
+// full disk as a bus error or a bare "Error during raw_fallocate".
+std::string binaryPcd(const pcl::PointCloud<pcl::PointXYZ>& cloud) {
+  std::string bytes = pcl::PCDWriter().generateHeader(cloud) + "DATA binary\n";
+  const std::size_t header = bytes.size();
+  constexpr std::size_t kPointBytes = 3 * sizeof(float);
+  bytes.resize(header + cloud.size() * kPointBytes);
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const pcl::PointXYZ& p = cloud[i];
+    const float xyz[3] = {p.x, p.y, p.z};
+    std::memcpy(bytes.data() + header + i * kPointBytes, xyz, kPointBytes);
+  }
+  return bytes;
+}
+
+}  // namespace
 
 void writeCloudPcd(const nav::DepthFrame& frame, const std::string& path) {
   const auto& k = frame.intrinsics;
@@ -25,12 +45,7 @@ void writeCloudPcd(const nav::DepthFrame& frame, const std::string& path) {
   cloud.width = static_cast<std::uint32_t>(cloud.size());
   cloud.height = 1;
   cloud.is_dense = true;
-  const std::string partial = path + ".partial";
-  if (pcl::io::savePCDFileBinary(partial, cloud) != 0) {
-    std::filesystem::remove(partial);
-    throw std::runtime_error(path + ": cannot write the point cloud");
-  }
-  std::filesystem::rename(partial, path);
+  writeFileAtomically(path, binaryPcd(cloud));
 }
 
 }  // namespace corridor::sim::io

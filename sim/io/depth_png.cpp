@@ -8,7 +8,9 @@
 #include <stdexcept>
 #include <vector>
 
+#include "sim/io/atomic_file.h"
 #include "sim/io/depth_export.h"
+#include "sim/io/png_encoding.h"
 
 namespace corridor::sim::io {
 
@@ -27,42 +29,6 @@ struct FileCloser {
 }  // namespace
 
 namespace {
-
-// Writes rows of 8- or 16-bit samples (big-endian for 16) as a PNG, beside the target then renamed.
-void writePng(const std::string& path, const std::vector<png_byte>& pixels, int w, int h,
-              int bit_depth, int color_type, int channels) {
-  const std::string partial = path + ".partial";
-  {
-    std::unique_ptr<std::FILE, FileCloser> file(std::fopen(partial.c_str(), "wb"));
-    if (!file) throw std::runtime_error(path + ": cannot write");
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-    png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
-    if (png == nullptr || info == nullptr) {
-      png_destroy_write_struct(&png, &info);
-      throw std::runtime_error(path + ": libpng could not start");
-    }
-    const std::size_t stride = static_cast<std::size_t>(w) * channels * (bit_depth / 8);
-    std::vector<png_bytep> row_pointers(static_cast<std::size_t>(h));
-    for (int v = 0; v < h; ++v) {
-      row_pointers[static_cast<std::size_t>(v)] =
-          const_cast<png_bytep>(pixels.data()) + static_cast<std::size_t>(v) * stride;
-    }
-    if (setjmp(png_jmpbuf(png))) {
-      png_destroy_write_struct(&png, &info);
-      std::filesystem::remove(partial);
-      throw std::runtime_error(path + ": libpng failed while writing");
-    }
-    png_init_io(png, file.get());
-    png_set_IHDR(png, info, static_cast<png_uint_32>(w), static_cast<png_uint_32>(h), bit_depth,
-                 color_type, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-                 PNG_FILTER_TYPE_DEFAULT);
-    png_write_info(png, info);
-    png_write_image(png, row_pointers.data());
-    png_write_end(png, nullptr);
-    png_destroy_write_struct(&png, &info);
-  }
-  std::filesystem::rename(partial, path);
-}
 
 void requireConsistent(const nav::DepthFrame& frame, const std::string& path) {
   if (frame.depth_m.size() !=
@@ -86,20 +52,20 @@ float depthFromSample16(std::uint16_t sample, DepthPngScale scale) {
 
 void writeDepthPng(const nav::DepthFrame& frame, const std::string& path, DepthPngScale scale) {
   requireConsistent(frame, path);
-  std::vector<png_byte> samples(frame.depth_m.size() * 2);
+  std::vector<std::uint8_t> samples(frame.depth_m.size() * 2);
   for (std::size_t i = 0; i < frame.depth_m.size(); ++i) {
     const std::uint16_t sample = depthSample16(frame.depth_m[i], scale);
-    samples[2 * i] = static_cast<png_byte>(sample >> 8);
-    samples[2 * i + 1] = static_cast<png_byte>(sample & 0xFF);
+    samples[2 * i] = static_cast<std::uint8_t>(sample >> 8);
+    samples[2 * i + 1] = static_cast<std::uint8_t>(sample & 0xFF);
   }
-  writePng(path, samples, frame.intrinsics.width, frame.intrinsics.height, 16, PNG_COLOR_TYPE_GRAY,
-           1);
+  writeFileAtomically(path, encodePng(samples, frame.intrinsics.width, frame.intrinsics.height,
+                                      PngPixels::kGray16));
 }
 
 void writeDepthPreviewPng(const nav::DepthFrame& frame, const std::string& path, double near_m,
                           double far_m) {
   requireConsistent(frame, path);
-  std::vector<png_byte> rgb(frame.depth_m.size() * 3, 0);
+  std::vector<std::uint8_t> rgb(frame.depth_m.size() * 3, 0);
   for (std::size_t i = 0; i < frame.depth_m.size(); ++i) {
     const float z = frame.depth_m[i];
     if (!std::isfinite(z)) continue;  // no depth: black
@@ -108,11 +74,12 @@ void writeDepthPreviewPng(const nav::DepthFrame& frame, const std::string& path,
     const double r = t < 0.5 ? 1.0 : 2.0 * (1.0 - t);
     const double g = t < 0.5 ? 1.0 - 0.6 * t : 0.7 * (1.0 - t) + 0.2;
     const double b = t < 0.5 ? 0.2 + 1.2 * t : 0.8 + 0.2 * t;
-    rgb[3 * i] = static_cast<png_byte>(std::lround(255.0 * std::clamp(r, 0.0, 1.0)));
-    rgb[3 * i + 1] = static_cast<png_byte>(std::lround(255.0 * std::clamp(g, 0.0, 1.0)));
-    rgb[3 * i + 2] = static_cast<png_byte>(std::lround(255.0 * std::clamp(b, 0.0, 1.0)));
+    rgb[3 * i] = static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(r, 0.0, 1.0)));
+    rgb[3 * i + 1] = static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(g, 0.0, 1.0)));
+    rgb[3 * i + 2] = static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(b, 0.0, 1.0)));
   }
-  writePng(path, rgb, frame.intrinsics.width, frame.intrinsics.height, 8, PNG_COLOR_TYPE_RGB, 3);
+  writeFileAtomically(
+      path, encodePng(rgb, frame.intrinsics.width, frame.intrinsics.height, PngPixels::kRgb8));
 }
 
 nav::DepthFrame readDepthPng(const std::string& path, const nav::CameraIntrinsics& intrinsics,

@@ -1,9 +1,9 @@
 #include "sim/render/cairo_plot.h"
 
 #include <cstdint>
-#include <filesystem>
 #include <stdexcept>
 
+#include "sim/io/atomic_file.h"
 #include "sim/render/cairo_typeface.h"
 #include "sim/render/text.h"
 
@@ -55,21 +55,29 @@ RgbImage paintImage(int width, int height, const std::function<void(cairo_t*)>& 
   return rgbOf(surface.get(), width, height);
 }
 
+namespace {
+
+cairo_status_t appendToString(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+}  // namespace
+
 void writeVectorPlot(const std::string& path, VectorSurfaceMaker make, int width, int height,
                      const std::function<void(cairo_t*)>& paint) {
-  const std::string partial = path + ".partial";
-  CairoSurface surface(make(partial.c_str(), width, height));
+  std::string bytes;
+  CairoSurface surface(make(appendToString, &bytes, width, height));
   {
     CairoContext cr(cairo_create(surface.get()));
     paint(cr.get());
   }
   cairo_surface_finish(surface.get());
   if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
-    std::filesystem::remove(partial);
-    throw std::runtime_error(path + ": cannot write the plot: " +
+    throw std::runtime_error(path + ": cannot draw the plot: " +
                              cairo_status_to_string(cairo_surface_status(surface.get())));
   }
-  std::filesystem::rename(partial, path);
+  io::writeFileAtomically(path, bytes);
 }
 
 }  // namespace corridor::sim::render

@@ -28,11 +28,14 @@ void words(cairo_t* cr, double x, double y, const std::string& text, Rgb colour)
 [[nodiscard]] RgbImage paintImage(int width, int height,
                                   const std::function<void(cairo_t*)>& paint);
 
-/// Makes a vector surface (cairo_svg_surface_create, cairo_pdf_surface_create).
-using VectorSurfaceMaker = cairo_surface_t* (*)(const char* path, double width, double height);
+/// Makes a vector surface writing to a stream (cairo_svg_surface_create_for_stream,
+/// cairo_pdf_surface_create_for_stream).
+using VectorSurfaceMaker = cairo_surface_t* (*)(cairo_write_func_t write, void* closure,
+                                                double width, double height);
 
-/// Paints `paint` onto a vector surface made by `make` at `path`, written beside it and renamed.
-/// Throws std::runtime_error naming `path` when Cairo cannot write it.
+/// Paints `paint` onto a vector surface made by `make`, in memory, and writes it to `path`
+/// atomically. Throws std::runtime_error when Cairo fails, io::IoError when the file cannot be
+/// written.
 void writeVectorPlot(const std::string& path, VectorSurfaceMaker make, int width, int height,
                      const std::function<void(cairo_t*)>& paint);
 

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "sim/io/atomic_file.h"
+#include "sim/io/png_encoding.h"
 
 namespace corridor::sim::render {
 
@@ -46,17 +47,6 @@ void addCircleChord(double cx, double cy, double r, double y, double& lo, double
   lo = std::min(lo, cx - h);
   hi = std::max(hi, cx + h);
 }
-
-struct PngWriteBuffer {
-  std::string bytes;
-};
-
-void appendToBuffer(png_structp png, png_bytep data, png_size_t length) {
-  auto* buffer = static_cast<PngWriteBuffer*>(png_get_io_ptr(png));
-  buffer->bytes.append(reinterpret_cast<const char*>(data), length);
-}
-
-void flushNothing(png_structp) {}
 
 struct FileCloser {
   void operator()(std::FILE* f) const {
@@ -174,35 +164,10 @@ void RgbImage::disc(double cx, double cy, double radius, Rgb colour) {
 }
 
 void RgbImage::writePng(const std::string& path) const {
-  PngWriteBuffer buffer;
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
-  if (png == nullptr || info == nullptr) {
-    png_destroy_write_struct(&png, &info);
-    throw std::runtime_error(path + ": libpng could not start");
-  }
-  std::vector<png_bytep> rows(static_cast<std::size_t>(height_));
-  for (int v = 0; v < height_; ++v) {
-    rows[static_cast<std::size_t>(v)] =
-        const_cast<png_bytep>(data_.data()) + static_cast<std::size_t>(v) * width_ * 3;
-  }
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    throw std::runtime_error(path + ": libpng failed while encoding");
-  }
-  png_set_write_fn(png, &buffer, appendToBuffer, flushNothing);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(width_), static_cast<png_uint_32>(height_), 8,
-               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
-  // Snapshots are mostly flat colour: a fast zlib level and the cheap Sub/Up filters compress
-  // them nearly as well as the defaults at a fraction of the time.
-  png_set_compression_level(png, 3);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB | PNG_FILTER_UP);
-  png_write_info(png, info);
-  png_write_image(png, rows.data());
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  io::writeFileAtomically(path, buffer.bytes);
+  // Snapshots are mostly flat colour: the fast settings compress them nearly as well as the
+  // defaults at a fraction of the time.
+  io::writeFileAtomically(
+      path, io::encodePng(data_, width_, height_, io::PngPixels::kRgb8, io::PngCompression::kFast));
 }
 
 RgbImage readRgbPng(const std::string& path) {

@@ -57,8 +57,8 @@ class RgbImage {
   [[nodiscard]] std::vector<std::uint8_t>& data() { return data_; }
 
   /// Writes the image as an 8-bit RGB PNG. The file appears whole or not at all: it is encoded in
-  /// memory, written beside the target and renamed over it. Throws std::runtime_error naming the
-  /// file on failure.
+  /// memory, written beside the target and renamed over it. Throws io::IoError naming the file
+  /// and the system's reason when it cannot be written.
   void writePng(const std::string& path) const;
 
  private:

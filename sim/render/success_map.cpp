@@ -275,8 +275,8 @@ void writeSuccessMap(const std::vector<MapCell>& cells, const std::string& title
   const auto paint = [&](cairo_t* cr) {
     paintMap(cr, cells, panels, title, x_label, y_label, level, width);
   };
-  writeVectorPlot(stem + ".svg", cairo_svg_surface_create, width, height, paint);
-  writeVectorPlot(stem + ".pdf", cairo_pdf_surface_create, width, height, paint);
+  writeVectorPlot(stem + ".svg", cairo_svg_surface_create_for_stream, width, height, paint);
+  writeVectorPlot(stem + ".pdf", cairo_pdf_surface_create_for_stream, width, height, paint);
 }
 
 }  // namespace corridor::sim::render

@@ -276,8 +276,8 @@ void writeSweepPlot(const std::vector<SweepPoint>& points, const std::string& ti
   const SweepPlotFrame f = sweepPlotFrame(points, width, height);
   drawSweepPlot(points, title, x_label, width, height).writePng(stem + ".png");
   const auto paint = [&](cairo_t* cr) { paintSweepPlot(cr, points, title, x_label, f, width); };
-  writeVectorPlot(stem + ".svg", cairo_svg_surface_create, width, height, paint);
-  writeVectorPlot(stem + ".pdf", cairo_pdf_surface_create, width, height, paint);
+  writeVectorPlot(stem + ".svg", cairo_svg_surface_create_for_stream, width, height, paint);
+  writeVectorPlot(stem + ".pdf", cairo_pdf_surface_create_for_stream, width, height, paint);
 }
 
 }  // namespace corridor::sim::render

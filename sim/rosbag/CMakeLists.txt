@@ -17,7 +17,8 @@ set_target_properties(corridor_bag_file PROPERTIES CXX_STANDARD 17 CXX_STANDARD_
 target_include_directories(corridor_bag_file PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(corridor_bag_file SYSTEM PRIVATE ${CORRIDOR_ROSBAG_INCLUDE_DIR}
                                                             ${CORRIDOR_ROS_INCLUDE_DIRS})
-target_link_libraries(corridor_bag_file PRIVATE ${CORRIDOR_ROS_LIBRARIES} corridor_warnings)
+target_link_libraries(corridor_bag_file PUBLIC corridor_file_io
+                                        PRIVATE ${CORRIDOR_ROS_LIBRARIES} corridor_warnings)
 
 # A trial's frames as bag messages (C++20, no ROS header).
 add_library(corridor_rosbag bag_navigation.cpp navigator_messages.cpp trial_bag.cpp)

@@ -12,8 +12,11 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstring>
 #include <map>
+
+#include "sim/io/io_error.h"
 
 namespace corridor::sim::rosbag {
 
@@ -91,6 +94,18 @@ std::vector<BagMarker> markers(const visualization_msgs::MarkerArray& array) {
 
 }  // namespace
 
+namespace {
+
+// The errno a failed read of the bag left, when it is the system's refusal (permission, an I/O
+// error, a folder) rather than a file that is simply not a bag; 0 otherwise. errno is cleared
+// before each rosbag call.
+int readError() {
+  const int error = errno;
+  return error == EACCES || error == EIO || error == EISDIR || error == EPERM ? error : 0;
+}
+
+}  // namespace
+
 struct BagReader::Impl {
   std::string path;
   mutable ::rosbag::Bag bag;
@@ -98,9 +113,11 @@ struct BagReader::Impl {
 
 BagReader::BagReader(const std::string& path) : impl_(std::make_unique<Impl>()) {
   impl_->path = path;
+  errno = 0;
   try {
     impl_->bag.open(path, ::rosbag::bagmode::Read);
   } catch (const std::exception& e) {
+    if (const int error = readError()) throw io::IoError(path, "cannot read", error, std::strerror(error));
     throw BagError(path + ": not a readable ROS bag (" + e.what() + ")");
   }
 }
@@ -123,6 +140,7 @@ std::vector<BagTopic> BagReader::topics() const {
 
 void BagReader::read(const std::vector<std::string>& topic_names, const BagVisitor& visitor) const {
   ::rosbag::View view(impl_->bag, ::rosbag::TopicQuery(topic_names));
+  errno = 0;
   try {
     for (const ::rosbag::MessageInstance& m : view) {
       const std::string& topic = m.getTopic();
@@ -170,6 +188,8 @@ void BagReader::read(const std::vector<std::string>& topic_names, const BagVisit
       }
     }
   } catch (const ros::Exception& e) {  // librosbag's and its deserialiser's errors
+    if (const int error = readError())
+      throw io::IoError(impl_->path, "cannot read", error, std::strerror(error));
     throw BagError(impl_->path + ": cannot read the bag (" + e.what() + ")");
   }
 }

@@ -53,7 +53,7 @@ class BagReader {
   [[nodiscard]] std::vector<BagTopic> topics() const;
   /// Visits the messages of `topic_names` in the bag's time order. A depth image must be 16UC1
   /// or 32FC1, little-endian, with rows of width pixels; else BagError names the topic and what
-  /// it holds. Exceptions from the visitor pass through.
+  /// it holds; io::IoError when the system fails a read. Exceptions from the visitor pass through.
   void read(const std::vector<std::string>& topic_names, const BagVisitor& visitor) const;
 
  private:

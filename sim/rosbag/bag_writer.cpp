@@ -12,11 +12,19 @@
 #include <tf2_msgs/TFMessage.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <dirent.h>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <optional>
 #include <stdexcept>
 
+#include "sim/io/io_error.h"
 #include "sim/rosbag/ros_time.h"
 
 namespace corridor::sim::rosbag {
@@ -98,32 +106,88 @@ visualization_msgs::Marker markerMessage(double stamp_s, const BagMarker& marker
 
 }  // namespace
 
+namespace {
+
+// The error of a failed rosbag call: errno, which the failed fwrite or fopen set (it was cleared
+// before the call), or rosbag's own words when it set none.
+io::IoError bagError(const std::string& path, const std::string& action,
+                     const std::exception& e) {
+  const int error = errno;
+  return io::IoError(path, action, error, error != 0 ? std::strerror(error) : e.what());
+}
+
+// Points every descriptor of this process open on the file (device, inode) at /dev/null.
+void redirectToNull(dev_t device, ino_t inode) {
+  const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+  DIR* fds = ::opendir("/proc/self/fd");
+  if (null < 0 || fds == nullptr) {
+    if (null >= 0) ::close(null);
+    if (fds != nullptr) ::closedir(fds);
+    return;
+  }
+  while (const dirent* entry = ::readdir(fds)) {
+    const int fd = std::atoi(entry->d_name);
+    struct stat s {};
+    if (fd > 2 && fd != null && ::fstat(fd, &s) == 0 && s.st_dev == device && s.st_ino == inode)
+      ::dup3(null, fd, O_CLOEXEC);
+  }
+  ::closedir(fds);
+  ::close(null);
+}
+
+}  // namespace
+
 struct BagWriter::Impl {
   std::string path;
   std::string partial_path;
   ::rosbag::Bag bag;
   bool closed = false;
   std::optional<double> next_receipt_s;
+  struct stat file {};  ///< the partial file's identity, to find its descriptor after a failure
 
   template <class Message>
   void write(const std::string& topic, double stamp_s, const Message& message) {
+    if (closed) throw io::IoError(path, "cannot write " + topic, EIO, "an earlier write failed");
     const double filed_s = next_receipt_s.value_or(stamp_s);
     next_receipt_s.reset();
+    errno = 0;
     try {
       bag.write(topic, bagTime(filed_s), message);
     } catch (const std::exception& e) {
-      throw std::runtime_error(path + ": cannot write " + topic + ": " + e.what());
+      io::IoError error = bagError(path, "cannot write " + topic, e);
+      discard();
+      throw error;
     }
+  }
+
+  // Gives up the bag after a failed write. rosbag still holds its file open, and both close()
+  // and ~Bag() would write the index again, the destructor's throw ending in std::terminate: with
+  // the file's descriptor pointed at /dev/null that close succeeds and writes nothing.
+  void discard() {
+    if (closed) return;
+    redirectToNull(file.st_dev, file.st_ino);
+    try {
+      bag.close();
+    } catch (...) {  // nothing of it reaches the disk either way
+    }
+    std::remove(partial_path.c_str());
+    closed = true;
   }
 };
 
 BagWriter::BagWriter(const std::string& path) : impl_(std::make_unique<Impl>()) {
   impl_->path = path;
   impl_->partial_path = path + ".partial";
+  errno = 0;
   try {
     impl_->bag.open(impl_->partial_path, ::rosbag::bagmode::Write);
   } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": cannot create the bag: " + e.what());
+    throw bagError(path, "cannot create the bag", e);
+  }
+  if (::stat(impl_->partial_path.c_str(), &impl_->file) != 0) {
+    io::IoError error = io::IoError::fromErrno(path, "cannot create the bag");
+    impl_->discard();
+    throw error;
   }
 }
 
@@ -132,6 +196,7 @@ BagWriter::~BagWriter() {
   try {
     impl_->bag.close();
   } catch (...) {  // a destructor reports nothing: the partial file goes either way
+    impl_->discard();
   }
   std::remove(impl_->partial_path.c_str());
 }
@@ -265,16 +330,22 @@ void BagWriter::writeMarkers(const std::string& topic, double stamp_s,
 }
 
 void BagWriter::close() {
+  Impl& w = *impl_;
+  if (w.closed) throw io::IoError(w.path, "cannot finish the bag", EIO, "an earlier write failed");
+  errno = 0;
   try {
-    impl_->bag.close();
+    w.bag.close();
   } catch (const std::exception& e) {
-    throw std::runtime_error(impl_->path + ": cannot finish the bag: " + e.what());
+    io::IoError error = bagError(w.path, "cannot finish the bag", e);
+    w.discard();
+    throw error;
   }
-  if (std::rename(impl_->partial_path.c_str(), impl_->path.c_str()) != 0) {
-    std::remove(impl_->partial_path.c_str());
-    throw std::runtime_error(impl_->path + ": cannot move the finished bag into place");
+  w.closed = true;
+  if (std::rename(w.partial_path.c_str(), w.path.c_str()) != 0) {
+    io::IoError error = io::IoError::fromErrno(w.path, "cannot move the finished bag into place");
+    std::remove(w.partial_path.c_str());
+    throw error;
   }
-  impl_->closed = true;
 }
 
 }  // namespace corridor::sim::rosbag

@@ -12,10 +12,11 @@ namespace corridor::sim::rosbag {
 /// header (the simulated clock) and is filed under it in the bag (1 ns for a stamp of 0: a bag
 /// cannot hold time 0), unless fileNextAt() says otherwise. The file is written beside `path` and
 /// renamed on close(), so that a bag appears whole or not at all; an unclosed writer removes its
-/// partial file.
+/// partial file. Every failure to write is an io::IoError naming the bag and the system's reason;
+/// after one, the partial file is gone and every later call throws.
 class BagWriter {
  public:
-  /// Throws std::runtime_error naming the file when it cannot be created.
+  /// Throws io::IoError when the file cannot be created.
   explicit BagWriter(const std::string& path);
   ~BagWriter();
   BagWriter(const BagWriter&) = delete;
@@ -41,9 +42,9 @@ class BagWriter {
   /// geometry_msgs/Twist (no header: filed under the stamp).
   void writeTwist(const std::string& topic, double stamp_s, double linear_x_m_s,
                   double angular_z_rad_s);
-  /// geometry_msgs/PoseStamped.
   /// A std_msgs/Bool (it has no header: the stamp is the bag time).
   void writeBool(const std::string& topic, double stamp_s, bool value);
+  /// geometry_msgs/PoseStamped.
   void writePose(const std::string& topic, double stamp_s, const std::string& frame_id,
                  const BagPose& pose);
   /// nav_msgs/OccupancyGrid.
@@ -52,7 +53,7 @@ class BagWriter {
   void writeMarkers(const std::string& topic, double stamp_s,
                     const std::vector<BagMarker>& markers);
 
-  /// Finishes the bag and moves it to its path. Throws std::runtime_error.
+  /// Finishes the bag and moves it to its path. Throws io::IoError.
   void close();
 
  private:

@@ -4,10 +4,12 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
 #include "sim/io/depth_export.h"
+#include "sim/io/io_error.h"
 #include "sim/rosbag/bag_poses.h"
 #include "sim/rosbag/bag_writer.h"
 #include "sim/rosbag/navigator_messages.h"
@@ -148,7 +150,16 @@ void TrialBagRecorder::finish() { impl_->writer.close(); }
 const experiment::TrialRecord& runTrialIntoBag(experiment::Trial& trial, const std::string& path,
                                                const TrialBagOptions& options) {
   TrialBagRecorder recorder(path, options);
-  trial.setFrameObserver([&recorder](const experiment::Trial& t) { recorder.addFrame(t); });
+  // A bag that cannot be written stops recording, not the trial, whose outcome is still news.
+  std::optional<io::IoError> failure;
+  trial.setFrameObserver([&recorder, &failure](const experiment::Trial& t) {
+    if (failure) return;
+    try {
+      recorder.addFrame(t);
+    } catch (const io::IoError& e) {
+      failure = e;
+    }
+  });
   try {
     trial.run();
   } catch (...) {
@@ -156,7 +167,14 @@ const experiment::TrialRecord& runTrialIntoBag(experiment::Trial& trial, const s
     throw;
   }
   trial.setFrameObserver({});
-  recorder.finish();
+  if (!failure) {
+    try {
+      recorder.finish();
+    } catch (const io::IoError& e) {
+      failure = e;
+    }
+  }
+  if (failure) throw *failure;
   return trial.record();
 }
 

@@ -39,7 +39,7 @@ struct TrialBagOptions {
 class TrialBagRecorder {
  public:
   /// Starts the bag at `path` (it appears on finish()). Throws std::invalid_argument for a
-  /// negative points_every, std::runtime_error when the file cannot be made.
+  /// negative points_every, io::IoError when the file cannot be made.
   TrialBagRecorder(const std::string& path, const TrialBagOptions& options = {});
   ~TrialBagRecorder();
   TrialBagRecorder(const TrialBagRecorder&) = delete;
@@ -48,7 +48,7 @@ class TrialBagRecorder {
   /// Writes the frame `trial` has just sensed and decided on (call it from the trial's frame
   /// observer, when the robot stands where the frame was taken).
   void addFrame(const experiment::Trial& trial);
-  /// Closes the bag and moves it into place. Throws std::runtime_error.
+  /// Closes the bag and moves it into place. Throws io::IoError.
   void finish();
 
  private:
@@ -56,8 +56,10 @@ class TrialBagRecorder {
   std::unique_ptr<Impl> impl_;
 };
 
-/// Runs `trial` to its end, recording its frames into a bag at `path`. Throws
-/// std::runtime_error when the bag cannot be written (and leaves no file).
+/// Runs `trial` to its end, recording its frames into a bag at `path`, and returns its record.
+/// A bag that cannot be created throws io::IoError at once, before the trial runs; when a later
+/// write fails, recording stops and the partial file goes, the trial runs on to its end
+/// (trial.record() then holds the outcome) and the io::IoError is thrown.
 const experiment::TrialRecord& runTrialIntoBag(experiment::Trial& trial, const std::string& path,
                                                const TrialBagOptions& options = {});
 

@@ -2,8 +2,10 @@
 
 #include <cstring>
 #include <iomanip>
+#include <memory>
 #include <sstream>
 
+#include "sim/io/io_error.h"
 #include "sim/render/trial_views.h"
 #include "sim/video/video_encoder.h"
 
@@ -79,16 +81,23 @@ const experiment::TrialRecord& runTrialIntoVideo(experiment::Trial& trial, const
   render::GlCanvas canvas;
   if (trial.record().frames == 0) trial.step();  // the first Kinect frame, for the panel
   render::RgbImage frame = trialVideoFrame(canvas, trial, options.view);
-  VideoEncoder encoder(path, frame.width(), frame.height(), options.fps);
   const double limit_s = trial.scenario().success.time_limit_s;
-  for (int k = 1;; ++k) {
-    encoder.addFrame(frame);
-    if (options.progress) options.progress(trial.time(), limit_s, trial.finished());
-    if (trial.finished()) break;
-    trial.runUntil(static_cast<double>(k) / options.fps);
-    frame = trialVideoFrame(canvas, trial, options.view);
+  auto encoder = std::make_unique<VideoEncoder>(path, frame.width(), frame.height(), options.fps);
+  try {
+    for (int k = 1;; ++k) {
+      encoder->addFrame(frame);
+      if (options.progress) options.progress(trial.time(), limit_s, trial.finished());
+      if (trial.finished()) break;
+      trial.runUntil(static_cast<double>(k) / options.fps);
+      frame = trialVideoFrame(canvas, trial, options.view);
+    }
+    encoder->finish();
+  } catch (const io::IoError&) {
+    // The trial's outcome is still worth reporting; the partial file goes with the encoder.
+    encoder.reset();
+    trial.run();
+    throw;
   }
-  encoder.finish();
   return trial.record();
 }
 

@@ -36,8 +36,10 @@ struct TrialVideoOptions {
 
 /// Runs `trial` to its end into an MP4 at `path` (see VideoEncoder): frame k shows the trial at
 /// k / fps s (the first after its first physics step, when it has a Kinect frame), up to the first
-/// frame at or after its end, which shows the end. Returns the trial's record. Throws
-/// std::runtime_error when the video cannot be written (and leaves no file).
+/// frame at or after its end, which shows the end. Returns the trial's record. A video that
+/// cannot be created throws io::IoError at once; one that fails later removes its partial file,
+/// runs the trial on to its end without filming (trial.record() then holds the outcome) and
+/// throws the io::IoError. std::runtime_error when OSMesa or the encoder fails.
 const experiment::TrialRecord& runTrialIntoVideo(experiment::Trial& trial, const std::string& path,
                                                  const TrialVideoOptions& options = {});
 

@@ -10,6 +10,8 @@ extern "C" {
 #include <cstdio>
 #include <stdexcept>
 
+#include "sim/io/io_error.h"
+
 namespace corridor::sim::video {
 
 namespace {
@@ -18,6 +20,13 @@ std::string averror(int code) {
   char text[AV_ERROR_MAX_STRING_SIZE] = {};
   av_strerror(code, text, sizeof(text));
   return text;
+}
+
+// FFmpeg's code of a system error is AVERROR(errno), minus the errno; its own codes are large
+// tags and have none.
+int errnoOf(int code) {
+  constexpr int kLargestErrno = 4095;
+  return code < 0 && -code <= kLargestErrno ? -code : 0;
 }
 
 // H.264 where Debian's libavcodec links libx264, else the MPEG-4 encoder every build has.
@@ -65,6 +74,11 @@ struct VideoEncoder::Impl {
     if (code < 0) throw std::runtime_error(path + ": " + what + ": " + averror(code));
   }
 
+  // A failed call that wrote the file: an io::IoError with the system's reason.
+  void checkWrite(int code, const char* what) const {
+    if (code < 0) throw io::IoError(path, what, errnoOf(code), averror(code));
+  }
+
   void openCodec(int fps) {
     const AVCodec* encoder = chooseEncoder();
     if (encoder == nullptr) throw std::runtime_error(path + ": no H.264 or MPEG-4 encoder");
@@ -103,7 +117,7 @@ struct VideoEncoder::Impl {
       packet->duration = 1;
       av_packet_rescale_ts(packet, codec->time_base, stream->time_base);
       packet->stream_index = stream->index;
-      check(av_interleaved_write_frame(format, packet), "cannot write");
+      checkWrite(av_interleaved_write_frame(format, packet), "cannot write");
     }
   }
 };
@@ -124,8 +138,9 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, int f
   v.stream = avformat_new_stream(v.format, nullptr);
   if (v.stream == nullptr) throw std::runtime_error(path + ": cannot add a video stream");
   v.openCodec(fps);
-  v.check(avio_open(&v.format->pb, v.partial_path.c_str(), AVIO_FLAG_WRITE), "cannot create");
-  v.check(avformat_write_header(v.format, nullptr), "cannot write the header");
+  v.checkWrite(avio_open(&v.format->pb, v.partial_path.c_str(), AVIO_FLAG_WRITE),
+               "cannot create");
+  v.checkWrite(avformat_write_header(v.format, nullptr), "cannot write the header");
   v.scaler = sws_getContext(width, height, AV_PIX_FMT_RGB24, width, height, AV_PIX_FMT_YUV420P,
                             SWS_BICUBIC | SWS_ACCURATE_RND, nullptr, nullptr, nullptr);
   v.frame = av_frame_alloc();
@@ -157,10 +172,10 @@ void VideoEncoder::finish() {
   Impl& v = *impl_;
   v.check(avcodec_send_frame(v.codec, nullptr), "cannot flush the encoder");
   v.drain();
-  v.check(av_write_trailer(v.format), "cannot write the index");
-  avio_closep(&v.format->pb);
+  v.checkWrite(av_write_trailer(v.format), "cannot write the index");
+  v.checkWrite(avio_closep(&v.format->pb), "cannot close");
   if (std::rename(v.partial_path.c_str(), v.path.c_str()) != 0)
-    throw std::runtime_error(v.path + ": cannot move the finished video into place");
+    throw io::IoError::fromErrno(v.path, "cannot move the finished video into place");
   v.finished = true;
 }
 

@@ -14,17 +14,17 @@ namespace corridor::sim::video {
 class VideoEncoder {
  public:
   /// Throws std::invalid_argument for an odd or non-positive size or a rate outside [1, 120],
-  /// std::runtime_error naming the file when it cannot be created.
+  /// io::IoError naming the file and the reason when it cannot be created.
   VideoEncoder(const std::string& path, int width, int height, int fps);
   ~VideoEncoder();
   VideoEncoder(const VideoEncoder&) = delete;
   VideoEncoder& operator=(const VideoEncoder&) = delete;
 
   /// Appends one frame, shown for 1 / fps s. Throws std::invalid_argument for a frame of another
-  /// size, std::runtime_error when encoding fails.
+  /// size, std::runtime_error when encoding fails, io::IoError when writing fails.
   void addFrame(const render::RgbImage& frame);
   /// Flushes the encoder, writes the index and moves the file into place. Throws
-  /// std::runtime_error.
+  /// std::runtime_error when encoding fails, io::IoError when writing fails.
   void finish();
 
   /// The encoder's name: "libx264" or "mpeg4".

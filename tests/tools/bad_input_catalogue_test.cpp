@@ -234,7 +234,7 @@ TEST_F(BadInputCatalogue, EveryBadFlagIsNamed) {
       {"study --resume " + dir_.string(), "corridor-sim: --resume: "},
       {"study " + study + " --resume " + out, "corridor-sim: study excludes --resume"},
       {"study " + study + " --out " + kSource + "/README.md",
-       "corridor-sim: --out: cannot create the folder"},
+       "corridor-sim: --out: " + kSource + "/README.md: is a file, not a folder"},
       {"run " + scenario + " --seed -5", "corridor-sim: --seed: must be a whole number"},
       {"run " + scenario + " --seed 99999999999999999999999",
        "corridor-sim: --seed: must be a whole number"},
@@ -293,6 +293,12 @@ TEST_F(BadInputCatalogue, EveryBadKernelPathVariableIsNamed) {
                      "corridor-sim: CORRIDOR_EMBREE_ISA: expected avx512, avx2, sse4.2 or sse2, "
                      "got 'neon'",
                      "CORRIDOR_EMBREE_ISA=neon");
+  for (const char* value : {"", "a/b", "trials.jsonl:0", "trials.jsonl:x"}) {
+    expectOneLineError(runCli(run, std::string("CORRIDOR_TEST_FAIL_WRITE='") + value + "'"),
+                       std::string("corridor-sim: CORRIDOR_TEST_FAIL_WRITE='") + value +
+                           "': expected FILE_NAME or FILE_NAME:N",
+                       value);
+  }
   EXPECT_FALSE(std::filesystem::exists(out)) << "a rejected command writes nothing";
 }
 

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -55,6 +56,14 @@ inline std::string readWholeFile(const std::filesystem::path& path) {
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+/// Every file of a folder with its bytes: what "unchanged byte for byte" compares.
+inline std::map<std::string, std::string> folderContents(const std::filesystem::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    files[entry.path().filename().string()] = readWholeFile(entry.path());
+  return files;
 }
 
 /// A fixture with a scratch folder named after the test, removed afterwards.

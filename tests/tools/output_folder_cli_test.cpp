@@ -17,14 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Every file of a folder with its bytes: what "unchanged byte for byte" compares.
-std::map<std::string, std::string> folderContents(const fs::path& dir) {
-  std::map<std::string, std::string> files;
-  for (const auto& entry : fs::directory_iterator(dir))
-    files[entry.path().filename().string()] = readWholeFile(entry.path());
-  return files;
-}
-
 // A scratch folder with a short scenario and a one-condition study of it.
 class OutputFolderTest : public ScratchFolderTest {
  protected:

@@ -75,7 +75,9 @@ TEST_F(StudyFolderTest, CreateWritesTheDescriptionFirstAndFinishReplacesTheJourn
   EXPECT_EQ(journal, experiment::toJsonLine(record("day", 0)) + "\n" +
                          experiment::toJsonLine(record("night", 1)) + "\n");
 
-  folder.finish({record("day", 0), record("night", 1)}, {"extra line"});
+  experiment::writeStudyResults(dir_, folder.description(), {record("day", 0), record("night", 1)},
+                                {"extra line"});
+  folder.finish();
   EXPECT_FALSE(fs::exists(dir_ / experiment::StudyFolder::kJournal));
   EXPECT_EQ(readWholeFile(dir_ / "trials.jsonl"), journal);
   EXPECT_NE(readWholeFile(dir_ / "report.md").find("extra line"), std::string::npos);
@@ -93,7 +95,8 @@ TEST_F(StudyFolderTest, CreateWritesTheDescriptionFirstAndFinishReplacesTheJourn
 TEST_F(StudyFolderTest, ResumeFindsEveryFinishedTrialOnceInStudyOrder) {
   {
     auto folder = experiment::StudyFolder::create(dir_, description(dir_));
-    folder.finish({record("night", 0)}, {});
+    experiment::writeStudyResults(dir_, folder.description(), {record("night", 0)}, {});
+    folder.finish();
   }
   {
     // A second run, stopped: its journal repeats one trial of trials.jsonl and ends cut short.

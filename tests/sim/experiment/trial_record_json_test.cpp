@@ -1,5 +1,6 @@
 #include "sim/experiment/trial_record_json.h"
 #include "sim/io/atomic_file.h"
+#include "sim/io/line_journal.h"
 
 #include <gtest/gtest.h>
 
@@ -317,9 +318,9 @@ TEST_F(TrialRecordJsonFiles, AppendedLinesReadBackInOrder) {
   b.trial = 18;
   b.outcome = experiment::TrialOutcome::kSuccess;
   {
-    std::ofstream out(path);
-    experiment::appendTrialLine(out, a);
-    experiment::appendTrialLine(out, b);
+    io::LineJournal journal(path, false);
+    journal.append(experiment::toJsonLine(a) + "\n");
+    journal.append(experiment::toJsonLine(b) + "\n");
   }
   EXPECT_EQ(slurp(path), experiment::toJsonLine(a) + "\n" + experiment::toJsonLine(b) + "\n");
   const auto records = experiment::readTrialsJsonl(path);
@@ -355,7 +356,7 @@ TEST_F(TrialRecordJsonFiles, BadMiddleLineNamesFileAndLine) {
 TEST_F(TrialRecordJsonFiles, MissingFileIsNamed) {
   const std::string path = (dir_ / "absent.jsonl").string();
   const std::string error = errorOf([&] { (void)experiment::readTrialsJsonl(path); });
-  EXPECT_NE(error.find(path + ": cannot open"), std::string::npos) << error;
+  EXPECT_EQ(error, path + ": cannot open for reading: No such file or directory");
 }
 
 TEST_F(TrialRecordJsonFiles, AtomicWriteReplacesTheFileAndLeavesNoPartial) {
@@ -370,12 +371,7 @@ TEST_F(TrialRecordJsonFiles, AtomicWriteReplacesTheFileAndLeavesNoPartial) {
 TEST_F(TrialRecordJsonFiles, AtomicWriteIntoAMissingFolderThrowsNamingIt) {
   const std::string path = (dir_ / "no_such_dir" / "x.csv").string();
   const std::string error = errorOf([&] { io::writeFileAtomically(path, "x"); });
-  EXPECT_NE(error.find(path + ".partial"), std::string::npos) << error;
-}
-
-TEST_F(TrialRecordJsonFiles, FailedAppendThrows) {
-  std::ofstream closed;  // never opened: every write fails
-  EXPECT_THROW(experiment::appendTrialLine(closed, sampleRecord()), std::runtime_error);
+  EXPECT_EQ(error, path + ": cannot create: No such file or directory");
 }
 
 }  // namespace

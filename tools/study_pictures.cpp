@@ -1,0 +1,138 @@
+#include "tools/study_pictures.h"
+
+#include <functional>
+#include <map>
+#include <stdexcept>
+
+#include "sim/io/io_error.h"
+#include "sim/render/gl_canvas.h"
+#include "sim/render/success_map.h"
+#include "sim/render/sweep_plot.h"
+#include "sim/render/trial_views.h"
+
+namespace corridor::tools {
+
+namespace {
+
+void append(std::vector<std::string>& to, const std::vector<std::string>& lines) {
+  to.insert(to.end(), lines.begin(), lines.end());
+}
+
+// Writes one picture (or a picture's set of files) with `write` and returns whether it was
+// written; one the disk refuses is listed as missing, with the report's line saying so.
+bool writePicture(StudyPictures& pictures, const std::vector<std::string>& files,
+                  const std::function<void()>& write) {
+  try {
+    write();
+  } catch (const sim::io::IoError& e) {
+    pictures.missing.push_back(e.what());
+    append(pictures.report_lines, {std::string("Not written: ") + e.what() + "."});
+    return false;
+  }
+  append(pictures.written, files);
+  return true;
+}
+
+// The sweep plot; whether there is one.
+bool drawSweepPlot(StudyPictures& pictures, const std::filesystem::path& dir,
+                   const sim::experiment::StudyDescription& description,
+                   const std::vector<sim::experiment::TrialRecord>& records) {
+  // A shard that owns no trial of any condition has no point to draw.
+  const auto points =
+      sim::render::sweepPoints(sim::experiment::summariseStudy(description, records));
+  if (description.sweep_axis.empty() || points.empty()) return false;
+  const bool written = writePicture(pictures, {"sweep.png", "sweep.svg", "sweep.pdf"}, [&] {
+    sim::render::writeSweepPlot(points, description.name + ": success rate",
+                                description.sweep_axis, (dir / "sweep").string());
+  });
+  if (written) {
+    append(pictures.report_lines,
+           {"![success rate against " + description.sweep_axis + "](sweep.png)", "",
+            "The plot for a paper: [sweep.pdf](sweep.pdf), [sweep.svg](sweep.svg)."});
+  }
+  return true;
+}
+
+// A map study's success map; nothing for another study or one whose mapped conditions have no
+// trials yet.
+void drawSuccessMap(StudyPictures& pictures, const std::filesystem::path& dir,
+                    const sim::experiment::StudyDescription& description,
+                    const sim::spec::StudySpec& study,
+                    const std::vector<sim::experiment::TrialRecord>& records) {
+  std::map<std::string, sim::spec::MapPoint> points;
+  for (const auto& c : study.conditions) {
+    if (c.map_point) points[c.name] = *c.map_point;
+  }
+  const auto summaries = sim::experiment::summariseStudy(description, records);
+  const auto cells = sim::render::successMapCells(summaries, points);
+  if (study.map_x_axis.empty() || cells.empty()) return;
+  append(pictures.report_lines, {""});
+  const bool written =
+      writePicture(pictures, {"success_map.png", "success_map.svg", "success_map.pdf"}, [&] {
+        sim::render::writeSuccessMap(
+            cells, description.name + ": success rate", study.map_x_axis, study.map_y_axis,
+            sim::render::paperContourLevel(summaries, points), (dir / "success_map").string());
+      });
+  if (written) {
+    append(pictures.report_lines,
+           {"![success rate over " + study.map_x_axis + " and " + study.map_y_axis +
+                "](success_map.png)",
+            "",
+            "The map for a paper: [success_map.pdf](success_map.pdf), "
+            "[success_map.svg](success_map.svg)."});
+  }
+}
+
+// One top view per condition, each under its own heading. Throws std::runtime_error when
+// OSMesa fails, leaving `pictures` as it was.
+void drawTopViews(StudyPictures& pictures, const std::filesystem::path& dir,
+                  const sim::spec::StudySpec& study,
+                  const std::vector<sim::experiment::TrialRecord>& records, bool after_plot) {
+  StudyPictures views;
+  if (after_plot) append(views.report_lines, {""});
+  append(views.report_lines, {"## Top views", ""});
+  sim::render::GlCanvas canvas;
+  for (const auto& condition : study.conditions) {
+    const std::string file = "top_" + sim::render::fileStem(condition.name) + ".png";
+    append(views.report_lines, {"### " + condition.name, ""});
+    const bool written = writePicture(views, {file}, [&] {
+      sim::render::conditionTopView(canvas, study, condition, records)
+          .writePng((dir / file).string());
+    });
+    if (written) append(views.report_lines, {"![" + condition.name + "](" + file + ")"});
+    append(views.report_lines, {""});
+  }
+  append(pictures.report_lines, views.report_lines);
+  append(pictures.written, views.written);
+  append(pictures.missing, views.missing);
+}
+
+}  // namespace
+
+StudyPictures drawStudyPictures(const std::filesystem::path& dir,
+                                const sim::experiment::StudyDescription& description,
+                                const sim::spec::StudySpec* study,
+                                const std::vector<sim::experiment::TrialRecord>& records,
+                                const std::string& command, std::ostream& errors) {
+  StudyPictures pictures;
+  const char* what = "the plots";
+  try {
+    const bool plot = drawSweepPlot(pictures, dir, description, records);
+    if (study == nullptr) return pictures;
+    drawSuccessMap(pictures, dir, description, *study, records);
+    what = "the top views";
+    drawTopViews(pictures, dir, *study, records, plot);
+  } catch (const std::runtime_error& e) {
+    errors << "corridor-sim: " << command << ": cannot draw " << what << ": " << e.what() << '\n';
+    pictures.drawing_failed = true;
+  }
+  return pictures;
+}
+
+std::string missingPicturesText(const StudyPictures& pictures) {
+  std::string text;
+  for (const auto& missing : pictures.missing) text += (text.empty() ? "" : "; ") + missing;
+  return text;
+}
+
+}  // namespace corridor::tools
