@@ -12,7 +12,7 @@ endif()
 option(CORRIDOR_WERROR "Treat compiler warnings as errors" OFF)
 option(CORRIDOR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CORRIDOR_SANITIZE_THREAD "Build with ThreadSanitizer (tools/tsan.sh)" OFF)
-option(CORRIDOR_FUZZ "Build the libFuzzer target of the YAML loaders with clang (tools/fuzz.sh)" OFF)
+option(CORRIDOR_FUZZ "Build the libFuzzer targets (YAML loaders, journal) with clang (tools/fuzz.sh)" OFF)
 option(CORRIDOR_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(CORRIDOR_BUILD_BENCHMARKS "Build corridor-bench (Google Benchmark)" ON)
 

@@ -104,6 +104,7 @@ corridor_test(tools_tests
     tools/study_progress_test.cpp
     tools/study_resume_test.cpp
     tools/validate_cli_test.cpp
+    tools/write_failure_catalogue_test.cpp
     ${PROJECT_SOURCE_DIR}/tools/study_progress.cpp
   LIBS corridor_render corridor_rosbag nlohmann_json::nlohmann_json)
 add_dependencies(tools_tests corridor-sim)

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# Fuzzes the YAML loaders with libFuzzer for SECONDS (default 60) and fails on any finding.
+# Fuzzes the YAML loaders with libFuzzer for SECONDS (default 60), then the journal's failing
+# writes for a third as long (at least 10 s), and fails on any finding.
 #   tools/fuzz.sh [SECONDS]
-# Builds tests/fuzz/yaml_loaders_fuzz with clang, ASan and UBSan (preset "fuzz", build/fuzz),
-# seeds it with worlds/, scenarios/ and past findings (tests/fuzz/regressions/), keeps the inputs
-# it learns from in build/fuzz/corpus (so a second run starts where the first stopped) and writes
-# a failing input to build/fuzz/findings/. Replay one with:
-#   build/fuzz/tests/fuzz/yaml_loaders_fuzz FILE
+# Builds tests/fuzz/yaml_loaders_fuzz and line_journal_fuzz with clang, ASan and UBSan (preset
+# "fuzz", build/fuzz), seeds the first with worlds/, scenarios/ and past findings
+# (tests/fuzz/regressions/), keeps the inputs each learns from in build/fuzz/corpus and
+# build/fuzz/journal_corpus (so a second run starts where the first stopped) and writes a failing
+# input to build/fuzz/findings/. Replay one with:
+#   build/fuzz/tests/fuzz/yaml_loaders_fuzz FILE   (or line_journal_fuzz FILE)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source tools/deps.sh
@@ -23,7 +25,7 @@ cmake --preset fuzz
 cmake --build --preset fuzz
 
 out=build/fuzz
-mkdir -p "$out/corpus" "$out/findings"
+mkdir -p "$out/corpus" "$out/journal_corpus" "$out/findings"
 # The dictionary: YAML syntax, then every quoted key the loaders read (regenerated each run),
 # with the keys of the parameter structs' field lists (nav/param_fields.h), which the scenario
 # loader reads through those lists.
@@ -44,3 +46,16 @@ if ! "$out/tests/fuzz/yaml_loaders_fuzz" "$out/corpus" worlds scenarios tests/fu
   exit 1
 fi
 grep -E "^(Done|stat::number_of_executed_units|stat::new_units_added)" "$log" || tail -n 5 "$log"
+
+journal_seconds=$(( seconds / 3 > 10 ? seconds / 3 : 10 ))
+journal_log="$out/journal_fuzz.log"
+echo "corridor-sim: fuzzing the journal's failing writes for ${journal_seconds} s (log: $journal_log)"
+if ! "$out/tests/fuzz/line_journal_fuzz" "$out/journal_corpus" \
+    -max_total_time="$journal_seconds" -timeout=10 -rss_limit_mb=2048 -max_len=4096 \
+    -artifact_prefix="$out/findings/" -print_final_stats=1 > "$journal_log" 2>&1; then
+  tail -n 60 "$journal_log"
+  echo "tools/fuzz.sh: a finding in the journal; the input is in $out/findings/" >&2
+  exit 1
+fi
+grep -E "^(Done|stat::number_of_executed_units|stat::new_units_added)" "$journal_log" ||
+  tail -n 5 "$journal_log"

@@ -93,8 +93,11 @@ struct PreparedStudy {
   std::vector<sim::experiment::TrialRecord> previous;  // finished before a resume
 };
 
-// Reads what the study is to be; nothing after one line on `errors`.
-std::optional<PreparedStudy> prepareStudy(const StudyOptions& options, std::ostream& errors) {
+// Reads what the study is to be; nothing after one line on `errors`, with the exit status in
+// `refusal` (kBadInput unless a folder to resume could not be read).
+std::optional<PreparedStudy> prepareStudy(const StudyOptions& options, int& refusal,
+                                          std::ostream& errors) {
+  refusal = kBadInput;
   PreparedStudy p;
   p.asked = options;
   const bool resuming = !options.resume_dir.empty();
@@ -106,6 +109,9 @@ std::optional<PreparedStudy> prepareStudy(const StudyOptions& options, std::ostr
       p.asked.trials = before.trials;
       p.asked.shard = before.shard;
       p.asked.out_dir = options.resume_dir;
+    } catch (const sim::io::IoError& e) {
+      refusal = reportIoError("study: --resume", e, errors);
+      return std::nullopt;
     } catch (const std::exception& e) {
       errors << "corridor-sim: --resume: " << e.what() << '\n';
       return std::nullopt;
@@ -141,12 +147,9 @@ int trialsToRun(const PreparedStudy& p) {
 // Runs the missing trials, appending each to the folder's journal and to `timing`'s trials.
 // Counts in `journaled` the trials the journal took; throws io::IoError, after the running trials
 // have finished, when it takes one no more.
-std::vector<sim::experiment::TrialRecord> runMissingTrials(const PreparedStudy& p,
-                                                           sim::experiment::StudyFolder& folder,
-                                                           int threads, bool terminal,
-                                                           nlohmann::ordered_json& timing,
-                                                           std::size_t& journaled,
-                                                           std::ostream& errors) {
+std::vector<sim::experiment::TrialRecord> runMissingTrials(
+    const PreparedStudy& p, sim::experiment::StudyFolder& folder, int threads, bool terminal,
+    nlohmann::ordered_json& timing, std::size_t& journaled, std::ostream& errors) {
   std::set<std::pair<std::string, int>> done;
   for (const auto& r : p.previous) done.insert({r.condition, r.trial});
   nlohmann::ordered_json per_trial = nlohmann::ordered_json::array();
@@ -187,9 +190,9 @@ std::vector<sim::experiment::TrialRecord> runMissingTrials(const PreparedStudy& 
 // The trials --bags and --videos ask for, replayed into bag_*.bag and video_*.mp4; the exit
 // status (0 when all were written).
 int replayIntoFiles(const sim::spec::StudySpec& study,
-                     const std::vector<sim::experiment::TrialRecord>& records,
-                     const StudyOptions& options, const std::filesystem::path& dir,
-                     std::ostream& out, std::ostream& errors) {
+                    const std::vector<sim::experiment::TrialRecord>& records,
+                    const StudyOptions& options, const std::filesystem::path& dir,
+                    std::ostream& out, std::ostream& errors) {
   const sim::rosbag::TrialBagOptions bag{.points_every = options.bag_points_every};
   const TrialRecorder into_bag = [&bag](sim::experiment::Trial & trial,
                                         const std::string& path) -> const auto& {
@@ -255,8 +258,9 @@ int writeResults(PreparedStudy& p, const std::vector<sim::experiment::TrialRecor
 }  // namespace
 
 int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream& errors) {
-  auto prepared = prepareStudy(options, errors);
-  if (!prepared) return kBadInput;
+  int refusal = kBadInput;
+  auto prepared = prepareStudy(options, refusal, errors);
+  if (!prepared) return refusal;
   PreparedStudy& p = *prepared;
   const bool resuming = p.folder.has_value();
   if (resuming) {
@@ -295,8 +299,8 @@ int runStudyCommand(const StudyOptions& options, std::ostream& out, std::ostream
   std::vector<sim::experiment::TrialRecord> fresh;
   std::size_t journaled = 0;
   try {
-    fresh = runMissingTrials(p, *p.folder, threads, options.progress_on_terminal, timing,
-                             journaled, errors);
+    fresh = runMissingTrials(p, *p.folder, threads, options.progress_on_terminal, timing, journaled,
+                             errors);
   } catch (const sim::io::IoError& e) {
     return stoppedByIoError(e, p.previous.size() + journaled, p.asked.out_dir, errors);
   } catch (const std::exception& e) {

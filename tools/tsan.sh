@@ -4,7 +4,8 @@
 # (sim_tests KinectWorldTest's thread-count tests and the 3-thread lateral-noise frame), and the
 # CLI's study, shard and merge round trip (tools_tests
 # ValidateCli.StudyShardsMergeIntoTheUnshardedBytes, whose corridor-sim children are instrumented
-# too). Preset "tsan", build/tsan; builds only the targets those tests need.
+# too) and a study on two threads whose journal stops taking trials (tools_tests
+# WriteFailureCatalogue.AJournalThatFailsUnderTwoThreadsStopsBoth). Preset "tsan", build/tsan; builds only the targets those tests need.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source tools/deps.sh
@@ -20,3 +21,5 @@ build/tsan/tests/sim_tests --gtest_filter='Study.*'
 build/tsan/tests/sim_tests \
   --gtest_filter='KinectWorldTest.*WhateverTheThreadCount:KinectWorldTest.LateralNoise*'
 build/tsan/tests/tools_tests --gtest_filter='ValidateCli.StudyShardsMergeIntoTheUnshardedBytes'
+build/tsan/tests/tools_tests \
+  --gtest_filter='WriteFailureCatalogue.AJournalThatFailsUnderTwoThreadsStopsBoth'

@@ -1,5 +1,7 @@
 #include "sim/render/cairo_plot.h"
 
+#include <cairo-pdf.h>
+
 #include <cstdint>
 #include <stdexcept>
 
@@ -68,6 +70,11 @@ void writeVectorPlot(const std::string& path, VectorSurfaceMaker make, int width
                      const std::function<void(cairo_t*)>& paint) {
   std::string bytes;
   CairoSurface surface(make(appendToString, &bytes, width, height));
+  // A PDF carries the time it was made: a fixed one keeps equal studies equal byte for byte.
+  if (cairo_surface_get_type(surface.get()) == CAIRO_SURFACE_TYPE_PDF) {
+    cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE,
+                                   "1970-01-01T00:00:00Z");
+  }
   {
     CairoContext cr(cairo_create(surface.get()));
     paint(cr.get());

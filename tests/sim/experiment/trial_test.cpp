@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -243,6 +244,28 @@ TEST(Study, OneOrTwoThreadsAndShardsGiveTheSameBytes) {
   // Trials cycle over the study's corridors.
   EXPECT_EQ(serial[0].world, "paper_corridor");
   EXPECT_EQ(serial[1].world, "narrow_doors_corridor");
+}
+
+TEST(Study, AFailedProgressCallbackStopsEveryThreadAndIsThrownOnce) {
+  // What a journal that can no longer be written does: the first error is the study's.
+  spec::StudySpec study = spec::loadStudySpec(kScenarios + "table1.yaml");
+  study.trials = 4;  // 12 trials in all
+  for (auto& c : study.conditions) c.scenario.success.time_limit_s = 0.3;
+  experiment::StudyRunOptions options;
+  options.threads = 2;
+  int calls = 0;
+  options.progress = [&calls](const experiment::TrialRecord&, double) {
+    if (++calls >= 2) throw std::runtime_error("journal " + std::to_string(calls));
+  };
+  try {
+    (void)experiment::runStudy(study, options);
+    ADD_FAILURE() << "the failure was not thrown";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "journal 2");
+  }
+  // The trial running beside the failed one finishes; none starts after.
+  EXPECT_GE(calls, 2);
+  EXPECT_LE(calls, 3);
 }
 
 }  // namespace

@@ -81,7 +81,9 @@ TEST_F(FileIo, ReopeningCutsTheRecordAKilledWriterLeftWithoutItsNewline) {
 
 TEST_F(FileIo, AJournalOnAFullDiskKeepsItsWholeRecordsAndTakesMoreOnceThereIsSpace) {
   corridor::testing::SmallDisk disk(dir_ / "disk", 8);  // two 4 KiB pages
-  if (!disk.mounted()) GTEST_SKIP() << disk.refusal();
+  if (!disk.mounted()) {
+    GTEST_SKIP() << disk.refusal();
+  }
   const std::string file = (dir_ / "disk" / "j.jsonl").string();
   LineJournal journal(file, false);
   journal.append(record(3000, 'a'));
@@ -105,7 +107,9 @@ TEST_F(FileIo, AJournalThatCannotBeCutBackRefusesEveryLaterRecord) {
 
 TEST_F(FileIo, AnAtomicWriteThatFailsLeavesTheOldFileAndNoPartial) {
   corridor::testing::SmallDisk disk(dir_ / "disk", 8);
-  if (!disk.mounted()) GTEST_SKIP() << disk.refusal();
+  if (!disk.mounted()) {
+    GTEST_SKIP() << disk.refusal();
+  }
   const std::string file = (dir_ / "disk" / "summary.csv").string();
   writeFileAtomically(file, "old\n");
   const std::string error = errorOf([&] { writeFileAtomically(file, std::string(20000, 'n')); });
@@ -116,7 +120,9 @@ TEST_F(FileIo, AnAtomicWriteThatFailsLeavesTheOldFileAndNoPartial) {
 
 TEST_F(FileIo, AnAtomicWriteIntoAReadOnlyFolderNamesTheReason) {
   corridor::testing::SmallDisk disk(dir_ / "ro", 8, true);
-  if (!disk.mounted()) GTEST_SKIP() << disk.refusal();
+  if (!disk.mounted()) {
+    GTEST_SKIP() << disk.refusal();
+  }
   const std::string file = (dir_ / "ro" / "report.md").string();
   EXPECT_EQ(errorOf([&] { writeFileAtomically(file, "x"); }),
             file + ": cannot create: Read-only file system");
@@ -130,7 +136,8 @@ TEST_F(FileIo, ReadsNameWhatTheSystemRefused) {
     ADD_FAILURE() << "read a missing file";
   } catch (const IoError& e) {
     EXPECT_TRUE(e.missing());
-    EXPECT_EQ(std::string(e.what()), path("absent") + ": cannot open for reading: No such file or directory");
+    EXPECT_EQ(std::string(e.what()),
+              path("absent") + ": cannot open for reading: No such file or directory");
   }
   EXPECT_EQ(errorOf([&] { (void)readFile(dir_.string()); }),
             dir_.string() + ": cannot read: Is a directory");
