@@ -2,6 +2,8 @@
 // bad flags exit with status 2 and one line naming the flag.
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
+#include <cstring>
 #include <functional>
 #include <iostream>
 #include <stdexcept>
@@ -37,11 +39,24 @@ int runDefaultStudy(bool overwrite) {
   return tools::runStudyCommand(defaults, std::cout, std::cerr);
 }
 
+// A command's status, unless what it printed could not all be written (stdout on a full disk or
+// a closed pipe): then that is its one line and exit 74, as for any other file.
+int checkedStandardOutput(const std::string& command, int status) {
+  errno = 0;
+  std::cout.flush();
+  if (std::cout) return status;
+  const int error = errno != 0 ? errno : EIO;
+  return tools::reportIoError(
+      command,
+      corridor::sim::io::IoError("standard output", "cannot write", error, std::strerror(error)),
+      std::cerr);
+}
+
 // Runs a command so that no exception leaves main: a file the system refused is its one line and
 // exit 74, anything else one line and exit 70, never an abort with a core dump.
 int runGuarded(const std::string& command, const std::function<int()>& run) {
   try {
-    return run();
+    return checkedStandardOutput(command, run());
   } catch (const corridor::sim::io::IoError& e) {
     return tools::reportIoError(command, e, std::cerr);
   } catch (const std::exception& e) {

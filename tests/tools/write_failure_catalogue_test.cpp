@@ -293,6 +293,57 @@ TEST_F(FullDisk, ABagOrVideoThatFillsTheDiskIsRemovedAndTheTrialStillReported) {
   }
 }
 
+// The tmpfs pages (4 KiB each, at least one a file) the files of `dir` take.
+int pagesOf(const fs::path& dir) {
+  int pages = 0;
+  for (const auto& entry : fs::directory_iterator(dir))
+    pages += static_cast<int>((fs::file_size(entry.path()) + 4095) / 4096);
+  return pages;
+}
+
+TEST_F(FullDisk, AStudysBagsAndVideosThatFillTheDiskAreNamedAfterItsResults) {
+  const fs::path whole = dir_ / "whole";
+  ASSERT_EQ(runCli(study(whole)).status, 0);
+  // Room for the results and a few pages more, not for a trial's bag or video.
+  const int kib = 4 * (pagesOf(whole) + 3);
+  for (const std::string flag : {"--bags", "--videos"}) {
+    const fs::path mount = dir_ / ("disk" + flag);
+    SmallDisk small(mount, kib);
+    ASSERT_TRUE(small.mounted());
+    const fs::path out = mount / "s";
+    const CliResult r = runCli(study(out) + " " + flag + " all");
+    expectIoFailure(r, "corridor-sim: study: " + flag + ": " + (out / "").string(), out, flag);
+    EXPECT_NE(r.output.find("No space left on device"), std::string::npos) << r.output;
+    EXPECT_EQ(differingFiles(out, whole), "") << flag << ": the results are whole";
+  }
+}
+
+TEST_F(FullDisk, NavigateNamesTheBagItCannotFinish) {
+  const std::string bag = (dir_ / "t.bag").string();
+  ASSERT_EQ(runCli("run " + scenario_ + " --bag " + bag).status, 1);
+  const std::string bag_out = (disk() / "nav.bag").string();
+  const CliResult r =
+      runCli("navigate " + bag + " --out " + (dir_ / "nav").string() + " --bag-out " + bag_out);
+  expectIoFailure(r, "corridor-sim: navigate: " + bag_out + ": ", disk(), "--bag-out");
+  EXPECT_NE(r.output.find("No space left on device"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::is_empty(disk()));
+}
+
+TEST_F(WriteFailureCatalogue, StandardOutputThatCannotBeWrittenIsNamed) {
+  const std::string command = kExe + " run " + scenario_ + " --json 2>&1 >/dev/full";
+  FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string output;
+  std::array<char, 4096> buffer{};
+  for (std::size_t n = 0; (n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0;)
+    output.append(buffer.data(), n);
+  const int raw = pclose(pipe);
+  ASSERT_TRUE(WIFEXITED(raw));
+  expectIoFailure({WEXITSTATUS(raw), output},
+                  "corridor-sim: run: standard output: cannot write: No space left on device", dir_,
+                  "stdout");
+}
+
 TEST_F(FullDisk, AFrameThatFillsTheDiskIsNamed) {
   const CliResult r = runCli("frames " + scenario_ + " --at 0.2 --out " + (disk() / "f").string());
   expectIoFailure(r, "corridor-sim: frames: " + (disk() / "f").string(), disk(), "frames");
