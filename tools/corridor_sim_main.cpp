@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <functional>
 #include <iostream>
@@ -42,9 +43,11 @@ int runDefaultStudy(bool overwrite) {
 // A command's status, unless what it printed could not all be written (stdout on a full disk or
 // a closed pipe): then that is its one line and exit 74, as for any other file.
 int checkedStandardOutput(const std::string& command, int status) {
+  // std::cout writes through C's stdout (synced with stdio): fflush retries what is still
+  // buffered, so errno says why even when an earlier write of a long output already failed.
   errno = 0;
-  std::cout.flush();
-  if (std::cout) return status;
+  const bool failed = std::fflush(stdout) != 0 || std::ferror(stdout) != 0 || !std::cout;
+  if (!failed) return status;
   const int error = errno != 0 ? errno : EIO;
   return tools::reportIoError(
       command,

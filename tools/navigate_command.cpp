@@ -60,6 +60,9 @@ int navigateCommand(const NavigateOptions& o, std::ostream& out, std::ostream& e
   setup.odom_frame = o.odom_frame;
   setup.base_frame = o.base_frame;
   if (!robotSetUp(o, setup, errors)) return kBadInput;
+  if (!o.bag_out.empty() &&
+      !outputFileWritable("navigate: --bag-out", o.bag_out, o.overwrite, errors))
+    return kBadInput;
   // A folder holding results is refused before the bag is read; with --overwrite its results are
   // removed only once the bag has been navigated, so that a bad bag leaves them as they were.
   if (!o.overwrite) {

@@ -58,8 +58,8 @@ int createOutputFolder(const std::string& dir, std::ostream& errors) {
   }
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir, ec)) {
-    errors << "corridor-sim: --out: " << dir << ": cannot create the folder: "
-           << (ec ? ec.message() : "it is not a folder") << '\n';
+    errors << "corridor-sim: --out: " << dir
+           << ": cannot create the folder: " << (ec ? ec.message() : "it is not a folder") << '\n';
     return kIoFailure;
   }
   return 0;

@@ -114,7 +114,7 @@ int runTrialCommand(const RunOptions& options, std::ostream& out, std::ostream& 
   } else {
     printSummary(out, scenario, r);
   }
-  if (bag_failure) return reportIoError("run: --bag", *bag_failure, errors);
+  // The trial's own files are kept even when its bag could not be: they may be on another disk.
   if (!options.out_dir.empty()) {
     try {
       const int drawn = writeTrialFiles(options, trial, out, errors);
@@ -123,6 +123,7 @@ int runTrialCommand(const RunOptions& options, std::ostream& out, std::ostream& 
       return reportIoError("run", e, errors);
     }
   }
+  if (bag_failure) return reportIoError("run: --bag", *bag_failure, errors);
   // A failed traversal is a result, not an error: 1, apart from bad input's 2.
   return r.outcome == sim::experiment::TrialOutcome::kSuccess ? 0 : 1;
 }

@@ -214,7 +214,7 @@ int replayIntoFiles(const sim::spec::StudySpec& study,
 int stoppedByIoError(const sim::io::IoError& e, std::size_t kept, const std::string& dir,
                      std::ostream& errors) {
   errors << "corridor-sim: study: " << e.what() << "; " << kept
-         << " trials kept in the journal; free space and run: corridor-sim study --resume " << dir
+         << " finished trials are kept; free space and run: corridor-sim study --resume " << dir
          << '\n';
   return kIoFailure;
 }

@@ -33,6 +33,21 @@ bool writePicture(StudyPictures& pictures, const std::vector<std::string>& files
   return true;
 }
 
+// A plot's files into `pictures`: the written ones linked by `link` (the PNG's line) and, when
+// all three are there, the line for a paper; a file the disk refused named in its place.
+void addPlot(StudyPictures& pictures, const sim::render::PlotFiles& files, const std::string& link,
+             const std::string& for_a_paper) {
+  for (const auto& path : files.written)
+    pictures.written.push_back(std::filesystem::path(path).filename().string());
+  const bool png = !files.written.empty() && files.written.front().ends_with(".png");
+  if (png) append(pictures.report_lines, {link});
+  if (files.failures.empty()) append(pictures.report_lines, {"", for_a_paper});
+  for (const auto& failure : files.failures) {
+    pictures.missing.push_back(failure);
+    append(pictures.report_lines, {"", "Not written: " + failure + "."});
+  }
+}
+
 // The sweep plot; whether there is one.
 bool drawSweepPlot(StudyPictures& pictures, const std::filesystem::path& dir,
                    const sim::experiment::StudyDescription& description,
@@ -41,15 +56,11 @@ bool drawSweepPlot(StudyPictures& pictures, const std::filesystem::path& dir,
   const auto points =
       sim::render::sweepPoints(sim::experiment::summariseStudy(description, records));
   if (description.sweep_axis.empty() || points.empty()) return false;
-  const bool written = writePicture(pictures, {"sweep.png", "sweep.svg", "sweep.pdf"}, [&] {
-    sim::render::writeSweepPlot(points, description.name + ": success rate",
-                                description.sweep_axis, (dir / "sweep").string());
-  });
-  if (written) {
-    append(pictures.report_lines,
-           {"![success rate against " + description.sweep_axis + "](sweep.png)", "",
-            "The plot for a paper: [sweep.pdf](sweep.pdf), [sweep.svg](sweep.svg)."});
-  }
+  addPlot(pictures,
+          sim::render::writeSweepPlot(points, description.name + ": success rate",
+                                      description.sweep_axis, (dir / "sweep").string()),
+          "![success rate against " + description.sweep_axis + "](sweep.png)",
+          "The plot for a paper: [sweep.pdf](sweep.pdf), [sweep.svg](sweep.svg).");
   return true;
 }
 
@@ -67,20 +78,14 @@ void drawSuccessMap(StudyPictures& pictures, const std::filesystem::path& dir,
   const auto cells = sim::render::successMapCells(summaries, points);
   if (study.map_x_axis.empty() || cells.empty()) return;
   append(pictures.report_lines, {""});
-  const bool written =
-      writePicture(pictures, {"success_map.png", "success_map.svg", "success_map.pdf"}, [&] {
-        sim::render::writeSuccessMap(
-            cells, description.name + ": success rate", study.map_x_axis, study.map_y_axis,
-            sim::render::paperContourLevel(summaries, points), (dir / "success_map").string());
-      });
-  if (written) {
-    append(pictures.report_lines,
-           {"![success rate over " + study.map_x_axis + " and " + study.map_y_axis +
-                "](success_map.png)",
-            "",
-            "The map for a paper: [success_map.pdf](success_map.pdf), "
-            "[success_map.svg](success_map.svg)."});
-  }
+  addPlot(
+      pictures,
+      sim::render::writeSuccessMap(
+          cells, description.name + ": success rate", study.map_x_axis, study.map_y_axis,
+          sim::render::paperContourLevel(summaries, points), (dir / "success_map").string()),
+      "![success rate over " + study.map_x_axis + " and " + study.map_y_axis + "](success_map.png)",
+      "The map for a paper: [success_map.pdf](success_map.pdf), "
+      "[success_map.svg](success_map.svg).");
 }
 
 // One top view per condition, each under its own heading. Throws std::runtime_error when

@@ -29,10 +29,10 @@ ReplayChoice replayChoice(const std::string& name) {
 }
 
 int replayStudyTrials(const sim::spec::StudySpec& study,
-                       const std::vector<sim::experiment::TrialRecord>& records, ReplayChoice which,
-                       const std::filesystem::path& dir, const std::string& prefix,
-                       const std::string& extension, const std::string& flag,
-                       const TrialRecorder& recorder, std::ostream& out, std::ostream& errors) {
+                      const std::vector<sim::experiment::TrialRecord>& records, ReplayChoice which,
+                      const std::filesystem::path& dir, const std::string& prefix,
+                      const std::string& extension, const std::string& flag,
+                      const TrialRecorder& recorder, std::ostream& out, std::ostream& errors) {
   for (const auto& record : records) {
     const bool failed = record.outcome != sim::experiment::TrialOutcome::kSuccess;
     if (which == ReplayChoice::kNone || (which == ReplayChoice::kFailed && !failed)) continue;
@@ -51,7 +51,8 @@ int replayStudyTrials(const sim::spec::StudySpec& study,
     try {
       if (sim::experiment::toJsonLine(recorder(trial, path)) !=
           sim::experiment::toJsonLine(record)) {
-        std::filesystem::remove(path);
+        std::error_code ignored;  // the refusal below is the news, not a failed removal
+        std::filesystem::remove(path, ignored);
         errors << "corridor-sim: " << flag << ": " << path
                << ": the replayed trial differs from the study's record\n";
         return kBadInput;

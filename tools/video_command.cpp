@@ -54,8 +54,8 @@ int videoCommand(const VideoOptions& o, std::ostream& out, std::ostream& errors)
     // A video that failed on the way is gone, but the trial ran to its end: its outcome first.
     if (trial.finished()) {
       const auto& r = trial.record();
-      out << "no video: " << r.outcome << " at " << std::fixed << std::setprecision(2)
-          << r.time_s << " s\n";
+      out << "no video: " << r.outcome << " at " << std::fixed << std::setprecision(2) << r.time_s
+          << " s\n";
     }
     return reportIoError("video", e, errors);
   } catch (const std::runtime_error& e) {

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <exception>
 #include <mutex>
+#include <system_error>
 #include <thread>
 
 #include "sensors/seed_mixing.h"
@@ -89,7 +90,10 @@ std::vector<TrialRecord> runStudy(const spec::StudySpec& study, const StudyRunOp
   };
   std::vector<std::thread> pool;
   const int extra = std::max(0, std::min<int>(options.threads, static_cast<int>(jobs.size())) - 1);
-  for (int t = 0; t < extra; ++t) pool.emplace_back(worker);
+  try {
+    for (int t = 0; t < extra; ++t) pool.emplace_back(worker);
+  } catch (const std::system_error&) {  // fewer threads than asked: the study runs on those
+  }
   worker();
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);

@@ -127,10 +127,10 @@ void writeStudyRecords(const fs::path& dir, const StudyDescription& d,
 void writeStudyReport(const fs::path& dir, const StudyDescription& d,
                       const std::vector<TrialRecord>& records,
                       const std::vector<std::string>& report_lines) {
-  io::writeFileAtomically((dir / "report.md").string(),
-                          reportMarkdown(d.name, summariseStudy(d, records), report_lines,
-                                         d.sweep_axis,
-                                         failedStopsMarkdown(records, d.conditions, d.corridors)));
+  io::writeFileAtomically(
+      (dir / "report.md").string(),
+      reportMarkdown(d.name, summariseStudy(d, records), report_lines, d.sweep_axis,
+                     failedStopsMarkdown(records, d.conditions, d.corridors)));
 }
 
 void writeStudyResults(const fs::path& dir, const StudyDescription& d,
@@ -170,14 +170,17 @@ StudyFolder StudyFolder::resume(const fs::path& dir) {
 std::vector<TrialRecord> StudyFolder::finishedTrials(const spec::StudySpec& study,
                                                      std::ostream& notes) const {
   std::vector<TrialRecord> all;
-  if (fs::exists(dir_ / "trials.jsonl")) all = readTrialsJsonl((dir_ / "trials.jsonl").string());
-  if (fs::exists(dir_ / kJournal)) {
-    bool dropped = false;
-    for (auto& r : readTrialsJournal((dir_ / kJournal).string(), dropped))
-      all.push_back(std::move(r));
-    if (dropped || journal_.cutTornRecord())
-      notes << "ignored the last journal line, cut short when the run was stopped\n";
+  try {
+    all = readTrialsJsonl((dir_ / "trials.jsonl").string());
+  } catch (const io::IoError& e) {
+    if (!e.missing()) throw;  // none yet: the study stopped before its results
   }
+  // The journal is there: opening the folder made it.
+  bool dropped = false;
+  for (auto& r : readTrialsJournal((dir_ / kJournal).string(), dropped))
+    all.push_back(std::move(r));
+  if (dropped || journal_.cutTornRecord())
+    notes << "ignored the last journal line, cut short when the run was stopped\n";
   const auto [shard, shards] = parseShard(description_.shard);
   std::vector<std::string> order;
   for (const auto& c : study.conditions) order.push_back(c.name);

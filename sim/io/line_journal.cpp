@@ -44,14 +44,18 @@ LineJournal::LineJournal(std::string path, bool keep) : path_(std::move(path)) {
   const int flags = O_RDWR | O_CREAT | O_CLOEXEC | (keep ? 0 : O_TRUNC);
   fd_ = ::open(path_.c_str(), flags, 0644);
   if (fd_ < 0) throw IoError::fromErrno(path_, "cannot open the journal");
+  const auto fail = [this](const char* action) {
+    IoError error = IoError::fromErrno(path_, action, IoError::Direction::kRead);
+    ::close(fd_);
+    fd_ = -1;
+    throw error;
+  };
   const off_t size = ::lseek(fd_, 0, SEEK_END);
   size_ = size < 0 ? -1 : lengthOfWholeLines(fd_, size);
-  if (size_ < 0 || (size_ != size && ::ftruncate(fd_, size_) != 0)) {
-    IoError error = IoError::fromErrno(path_, "cannot read the journal");
-    ::close(fd_);
-    throw error;
-  }
+  if (size_ < 0) fail("cannot read the journal");
   cut_torn_record_ = size_ != size;
+  if (cut_torn_record_ && ::ftruncate(fd_, size_) != 0)
+    fail("cannot cut off the journal's torn last record");
 }
 
 LineJournal::~LineJournal() {
@@ -78,8 +82,8 @@ LineJournal& LineJournal::operator=(LineJournal&& other) noexcept {
 }
 
 void LineJournal::append(std::string_view record) {
-  // pwrite at the end of the whole records rather than O_APPEND: after a failed append, the next
-  // one overwrites whatever part of the failed record the truncation could not remove.
+  // Written at the end of the whole records rather than with O_APPEND, so that a record always
+  // starts where the last whole one ended.
   if (broken_) {
     throw IoError(path_, "cannot write", EIO, "an earlier failed write could not be cut off");
   }

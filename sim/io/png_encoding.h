@@ -18,8 +18,8 @@ enum class PngCompression { kDefault, kFast };
 
 /// The PNG file of `width` x `height` pixels laid out row by row as `layout`, as bytes to write
 /// in one go (io::writeFileAtomically). Throws std::runtime_error when libpng fails.
-[[nodiscard]] std::string encodePng(const std::vector<std::uint8_t>& pixels, int width,
-                                    int height, PngPixels layout,
+[[nodiscard]] std::string encodePng(const std::vector<std::uint8_t>& pixels, int width, int height,
+                                    PngPixels layout,
                                     PngCompression compression = PngCompression::kDefault);
 
 }  // namespace corridor::sim::io

@@ -1,11 +1,13 @@
 #include "sim/render/cairo_plot.h"
 
 #include <cairo-pdf.h>
+#include <cairo-svg.h>
 
 #include <cstdint>
 #include <stdexcept>
 
 #include "sim/io/atomic_file.h"
+#include "sim/io/io_error.h"
 #include "sim/render/cairo_typeface.h"
 #include "sim/render/text.h"
 
@@ -64,10 +66,12 @@ cairo_status_t appendToString(void* closure, const unsigned char* data, unsigned
   return CAIRO_STATUS_SUCCESS;
 }
 
-}  // namespace
+using StreamSurfaceMaker = cairo_surface_t* (*)(cairo_write_func_t write, void* closure,
+                                                double width, double height);
 
-void writeVectorPlot(const std::string& path, VectorSurfaceMaker make, int width, int height,
-                     const std::function<void(cairo_t*)>& paint) {
+// The bytes of a vector file painted by `paint` on a surface `make` creates (SVG or PDF).
+std::string vectorPlotBytes(const std::string& path, StreamSurfaceMaker make, int width, int height,
+                            const std::function<void(cairo_t*)>& paint) {
   std::string bytes;
   CairoSurface surface(make(appendToString, &bytes, width, height));
   // A PDF carries the time it was made: a fixed one keeps equal studies equal byte for byte.
@@ -84,7 +88,32 @@ void writeVectorPlot(const std::string& path, VectorSurfaceMaker make, int width
     throw std::runtime_error(path + ": cannot draw the plot: " +
                              cairo_status_to_string(cairo_surface_status(surface.get())));
   }
-  io::writeFileAtomically(path, bytes);
+  return bytes;
+}
+
+}  // namespace
+
+PlotFiles writePlotFiles(const std::string& stem, int width, int height,
+                         const std::function<void(cairo_t*)>& paint) {
+  PlotFiles files;
+  const auto write = [&files](const std::string& path, const std::function<void()>& save) {
+    try {
+      save();
+      files.written.push_back(path);
+    } catch (const io::IoError& e) {
+      files.failures.emplace_back(e.what());
+    }
+  };
+  const std::string png = stem + ".png", svg = stem + ".svg", pdf = stem + ".pdf";
+  const RgbImage image = paintImage(width, height, paint);
+  write(png, [&] { image.writePng(png); });
+  const std::string svg_bytes =
+      vectorPlotBytes(svg, cairo_svg_surface_create_for_stream, width, height, paint);
+  write(svg, [&] { io::writeFileAtomically(svg, svg_bytes); });
+  const std::string pdf_bytes =
+      vectorPlotBytes(pdf, cairo_pdf_surface_create_for_stream, width, height, paint);
+  write(pdf, [&] { io::writeFileAtomically(pdf, pdf_bytes); });
+  return files;
 }
 
 }  // namespace corridor::sim::render

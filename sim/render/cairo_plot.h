@@ -8,7 +8,9 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
+#include "sim/render/plot_files.h"
 #include "sim/render/rgb_image.h"
 
 namespace corridor::sim::render {
@@ -28,15 +30,10 @@ void words(cairo_t* cr, double x, double y, const std::string& text, Rgb colour)
 [[nodiscard]] RgbImage paintImage(int width, int height,
                                   const std::function<void(cairo_t*)>& paint);
 
-/// Makes a vector surface writing to a stream (cairo_svg_surface_create_for_stream,
-/// cairo_pdf_surface_create_for_stream).
-using VectorSurfaceMaker = cairo_surface_t* (*)(cairo_write_func_t write, void* closure,
-                                                double width, double height);
-
-/// Paints `paint` onto a vector surface made by `make`, in memory, and writes it to `path`
-/// atomically. Throws std::runtime_error when Cairo fails, io::IoError when the file cannot be
-/// written.
-void writeVectorPlot(const std::string& path, VectorSurfaceMaker make, int width, int height,
-                     const std::function<void(cairo_t*)>& paint);
+/// Paints `paint` as `stem`.png, `stem`.svg and `stem`.pdf (vector, 1 px = 1 pt, the font
+/// embedded), each encoded in memory and written atomically; a file the disk refuses does not
+/// keep the others from being written. Throws std::runtime_error when Cairo fails.
+[[nodiscard]] PlotFiles writePlotFiles(const std::string& stem, int width, int height,
+                                       const std::function<void(cairo_t*)>& paint);
 
 }  // namespace corridor::sim::render

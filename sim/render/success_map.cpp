@@ -1,7 +1,5 @@
 #include "sim/render/success_map.h"
 
-#include <cairo-pdf.h>
-#include <cairo-svg.h>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -267,16 +265,13 @@ RgbImage drawSuccessMap(const std::vector<MapCell>& cells, const std::string& ti
   });
 }
 
-void writeSuccessMap(const std::vector<MapCell>& cells, const std::string& title,
-                     const std::string& x_label, const std::string& y_label, double level,
-                     const std::string& stem, int width, int height) {
+PlotFiles writeSuccessMap(const std::vector<MapCell>& cells, const std::string& title,
+                          const std::string& x_label, const std::string& y_label, double level,
+                          const std::string& stem, int width, int height) {
   const auto panels = successMapLayout(cells, width, height);
-  drawSuccessMap(cells, title, x_label, y_label, level, width, height).writePng(stem + ".png");
-  const auto paint = [&](cairo_t* cr) {
+  return writePlotFiles(stem, width, height, [&](cairo_t* cr) {
     paintMap(cr, cells, panels, title, x_label, y_label, level, width);
-  };
-  writeVectorPlot(stem + ".svg", cairo_svg_surface_create_for_stream, width, height, paint);
-  writeVectorPlot(stem + ".pdf", cairo_pdf_surface_create_for_stream, width, height, paint);
+  });
 }
 
 }  // namespace corridor::sim::render

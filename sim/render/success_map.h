@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "sim/experiment/study_report.h"
+#include "sim/render/plot_files.h"
 #include "sim/render/rgb_image.h"
 #include "sim/spec/study_spec.h"
 
@@ -64,11 +65,11 @@ struct MapPanelLayout {
                                       const std::string& x_label, const std::string& y_label,
                                       double level, int width = 1280, int height = 640);
 
-/// The same map as `stem`.png, `stem`.svg and `stem`.pdf (vector, 1 px = 1 pt), each written
-/// beside its name and renamed. Throws as drawSuccessMap does, std::runtime_error naming a file
-/// that cannot be written.
-void writeSuccessMap(const std::vector<MapCell>& cells, const std::string& title,
-                     const std::string& x_label, const std::string& y_label, double level,
-                     const std::string& stem, int width = 1280, int height = 640);
+/// The same map as `stem`.png, `stem`.svg and `stem`.pdf (see writePlotFiles), and which of them
+/// were written. Throws as drawSuccessMap does.
+[[nodiscard]] PlotFiles writeSuccessMap(const std::vector<MapCell>& cells, const std::string& title,
+                                        const std::string& x_label, const std::string& y_label,
+                                        double level, const std::string& stem, int width = 1280,
+                                        int height = 640);
 
 }  // namespace corridor::sim::render

@@ -1,7 +1,5 @@
 #include "sim/render/sweep_plot.h"
 
-#include <cairo-pdf.h>
-#include <cairo-svg.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -271,13 +269,12 @@ RgbImage drawSweepPlot(const std::vector<SweepPoint>& points, const std::string&
                     [&](cairo_t* cr) { paintSweepPlot(cr, points, title, x_label, f, width); });
 }
 
-void writeSweepPlot(const std::vector<SweepPoint>& points, const std::string& title,
-                    const std::string& x_label, const std::string& stem, int width, int height) {
+PlotFiles writeSweepPlot(const std::vector<SweepPoint>& points, const std::string& title,
+                         const std::string& x_label, const std::string& stem, int width,
+                         int height) {
   const SweepPlotFrame f = sweepPlotFrame(points, width, height);
-  drawSweepPlot(points, title, x_label, width, height).writePng(stem + ".png");
-  const auto paint = [&](cairo_t* cr) { paintSweepPlot(cr, points, title, x_label, f, width); };
-  writeVectorPlot(stem + ".svg", cairo_svg_surface_create_for_stream, width, height, paint);
-  writeVectorPlot(stem + ".pdf", cairo_pdf_surface_create_for_stream, width, height, paint);
+  return writePlotFiles(stem, width, height,
+                        [&](cairo_t* cr) { paintSweepPlot(cr, points, title, x_label, f, width); });
 }
 
 }  // namespace corridor::sim::render

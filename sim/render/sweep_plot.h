@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "sim/experiment/study_report.h"
+#include "sim/render/plot_files.h"
 #include "sim/render/rgb_image.h"
 
 namespace corridor::sim::render {
@@ -71,11 +72,10 @@ struct LabelBox {
                                      const std::string& title, const std::string& x_label,
                                      int width = 960, int height = 600);
 
-/// The same plot as `stem`.png, `stem`.svg and `stem`.pdf (vector, 1 px = 1 pt, the font
-/// embedded), each written beside its name and renamed. Throws std::invalid_argument as
-/// sweepPlotFrame does, std::runtime_error naming a file that cannot be written.
-void writeSweepPlot(const std::vector<SweepPoint>& points, const std::string& title,
-                    const std::string& x_label, const std::string& stem, int width = 960,
-                    int height = 600);
+/// The same plot as `stem`.png, `stem`.svg and `stem`.pdf (see writePlotFiles), and which of
+/// them were written. Throws std::invalid_argument as sweepPlotFrame does.
+[[nodiscard]] PlotFiles writeSweepPlot(const std::vector<SweepPoint>& points,
+                                       const std::string& title, const std::string& x_label,
+                                       const std::string& stem, int width = 960, int height = 600);
 
 }  // namespace corridor::sim::render

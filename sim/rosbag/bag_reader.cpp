@@ -97,11 +97,16 @@ std::vector<BagMarker> markers(const visualization_msgs::MarkerArray& array) {
 namespace {
 
 // The errno a failed read of the bag left, when it is the system's refusal (permission, an I/O
-// error, a folder) rather than a file that is simply not a bag; 0 otherwise. errno is cleared
-// before each rosbag call.
+// error, a folder, no descriptors left) rather than a file that is not there or not a bag; 0
+// otherwise. errno is cleared before each read rosbag makes.
 int readError() {
   const int error = errno;
-  return error == EACCES || error == EIO || error == EISDIR || error == EPERM ? error : 0;
+  return error == ENOENT || error == ENOTDIR ? 0 : error;
+}
+
+io::IoError readFailure(const std::string& path, int error) {
+  return io::IoError(path, "cannot read", error, std::strerror(error),
+                     io::IoError::Direction::kRead);
 }
 
 }  // namespace
@@ -117,7 +122,7 @@ BagReader::BagReader(const std::string& path) : impl_(std::make_unique<Impl>()) 
   try {
     impl_->bag.open(path, ::rosbag::bagmode::Read);
   } catch (const std::exception& e) {
-    if (const int error = readError()) throw io::IoError(path, "cannot read", error, std::strerror(error));
+    if (const int error = readError()) throw readFailure(path, error);
     throw BagError(path + ": not a readable ROS bag (" + e.what() + ")");
   }
 }
@@ -186,10 +191,10 @@ void BagReader::read(const std::vector<std::string>& topic_names, const BagVisit
         const auto array = m.instantiate<visualization_msgs::MarkerArray>();
         visitor.markers(topic, m.getTime().toSec(), markers(*array));
       }
+      errno = 0;  // what the visitor left is not the next read's
     }
   } catch (const ros::Exception& e) {  // librosbag's and its deserialiser's errors
-    if (const int error = readError())
-      throw io::IoError(impl_->path, "cannot read", error, std::strerror(error));
+    if (const int error = readError()) throw readFailure(impl_->path, error);
     throw BagError(impl_->path + ": cannot read the bag (" + e.what() + ")");
   }
 }

@@ -21,8 +21,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
+#include <vector>
 
 #include "sim/io/io_error.h"
 #include "sim/rosbag/ros_time.h"
@@ -108,31 +111,43 @@ visualization_msgs::Marker markerMessage(double stamp_s, const BagMarker& marker
 
 namespace {
 
-// The error of a failed rosbag call: errno, which the failed fwrite or fopen set (it was cleared
-// before the call), or rosbag's own words when it set none.
-io::IoError bagError(const std::string& path, const std::string& action,
-                     const std::exception& e) {
-  const int error = errno;
-  return io::IoError(path, action, error, error != 0 ? std::strerror(error) : e.what());
+// What a failed rosbag call threw, as the error to throw on: io::IoError with errno, which the
+// failed fopen, fwrite or fclose set (errno was cleared before the call), or std::runtime_error
+// with rosbag's words when it set none (not a failure of the disk).
+[[noreturn]] void throwBagError(const std::string& path, const std::string& action,
+                                const std::exception& e, int error) {
+  if (error == 0) throw std::runtime_error(path + ": " + action + ": " + e.what());
+  throw io::IoError(path, action, error, std::strerror(error));
 }
 
-// Points every descriptor of this process open on the file (device, inode) at /dev/null.
-void redirectToNull(dev_t device, ino_t inode) {
+// Points every descriptor of this process open on the file (device, inode) at /dev/null; whether
+// there was one.
+bool redirectToNull(dev_t device, ino_t inode) {
   const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
   DIR* fds = ::opendir("/proc/self/fd");
-  if (null < 0 || fds == nullptr) {
-    if (null >= 0) ::close(null);
-    if (fds != nullptr) ::closedir(fds);
-    return;
-  }
-  while (const dirent* entry = ::readdir(fds)) {
+  bool found = false;
+  while (null >= 0 && fds != nullptr) {
+    const dirent* entry = ::readdir(fds);
+    if (entry == nullptr) break;
     const int fd = std::atoi(entry->d_name);
     struct stat s {};
-    if (fd > 2 && fd != null && ::fstat(fd, &s) == 0 && s.st_dev == device && s.st_ino == inode)
-      ::dup3(null, fd, O_CLOEXEC);
+    if (fd > 2 && fd != null && ::fstat(fd, &s) == 0 && s.st_dev == device && s.st_ino == inode) {
+      found = ::dup3(null, fd, O_CLOEXEC) == fd || found;
+    }
   }
-  ::closedir(fds);
-  ::close(null);
+  if (fds != nullptr) ::closedir(fds);
+  if (null >= 0) ::close(null);
+  return found;
+}
+
+// Keeps a failed Bag for the rest of the process, never closed or destroyed again: its close
+// would use a FILE that fclose already freed. It holds a few buffers; this happens once a failed
+// bag at most.
+void keepForever(std::unique_ptr<::rosbag::Bag> bag) {
+  static std::mutex mutex;
+  static auto* const kept = new std::vector<std::unique_ptr<::rosbag::Bag>>();
+  const std::lock_guard<std::mutex> lock(mutex);
+  kept->push_back(std::move(bag));
 }
 
 }  // namespace
@@ -140,7 +155,7 @@ void redirectToNull(dev_t device, ino_t inode) {
 struct BagWriter::Impl {
   std::string path;
   std::string partial_path;
-  ::rosbag::Bag bag;
+  std::unique_ptr<::rosbag::Bag> bag = std::make_unique<::rosbag::Bag>();
   bool closed = false;
   std::optional<double> next_receipt_s;
   struct stat file {};  ///< the partial file's identity, to find its descriptor after a failure
@@ -152,41 +167,50 @@ struct BagWriter::Impl {
     next_receipt_s.reset();
     errno = 0;
     try {
-      bag.write(topic, bagTime(filed_s), message);
+      bag->write(topic, bagTime(filed_s), message);
     } catch (const std::exception& e) {
-      io::IoError error = bagError(path, "cannot write " + topic, e);
+      const int error = errno;
       discard();
-      throw error;
+      throwBagError(path, "cannot write " + topic, e, error);
     }
   }
 
-  // Gives up the bag after a failed write. rosbag still holds its file open, and both close()
-  // and ~Bag() would write the index again, the destructor's throw ending in std::terminate: with
-  // the file's descriptor pointed at /dev/null that close succeeds and writes nothing.
+  // Gives up the bag after a failed call and removes its partial file. rosbag still believes its
+  // file open, and both close() and ~Bag() would write the index again, the destructor's throw
+  // ending in std::terminate: with the file's descriptor pointed at /dev/null that close succeeds
+  // and writes nothing. With no descriptor left (fclose itself failed) or a close that fails
+  // anyway, the Bag is kept, never touched again.
   void discard() {
     if (closed) return;
-    redirectToNull(file.st_dev, file.st_ino);
-    try {
-      bag.close();
-    } catch (...) {  // nothing of it reaches the disk either way
-    }
-    std::remove(partial_path.c_str());
     closed = true;
+    std::remove(partial_path.c_str());
+    if (redirectToNull(file.st_dev, file.st_ino) || !bag->isOpen()) {
+      try {
+        bag->close();
+        return;
+      } catch (...) {  // falls through to keeping it
+      }
+    }
+    keepForever(std::move(bag));
   }
 };
 
 BagWriter::BagWriter(const std::string& path) : impl_(std::make_unique<Impl>()) {
-  impl_->path = path;
-  impl_->partial_path = path + ".partial";
+  Impl& w = *impl_;
+  w.path = path;
+  w.partial_path = path + ".partial";
   errno = 0;
   try {
-    impl_->bag.open(impl_->partial_path, ::rosbag::bagmode::Write);
+    w.bag->open(w.partial_path, ::rosbag::bagmode::Write);
   } catch (const std::exception& e) {
-    throw bagError(path, "cannot create the bag", e);
+    const int error = errno;
+    ::stat(w.partial_path.c_str(), &w.file);  // a file begun, to let go of
+    w.discard();
+    throwBagError(path, "cannot create the bag", e, error);
   }
-  if (::stat(impl_->partial_path.c_str(), &impl_->file) != 0) {
+  if (::stat(w.partial_path.c_str(), &w.file) != 0) {
     io::IoError error = io::IoError::fromErrno(path, "cannot create the bag");
-    impl_->discard();
+    w.discard();
     throw error;
   }
 }
@@ -194,7 +218,7 @@ BagWriter::BagWriter(const std::string& path) : impl_(std::make_unique<Impl>()) 
 BagWriter::~BagWriter() {
   if (impl_->closed) return;
   try {
-    impl_->bag.close();
+    impl_->bag->close();
   } catch (...) {  // a destructor reports nothing: the partial file goes either way
     impl_->discard();
   }
@@ -334,11 +358,11 @@ void BagWriter::close() {
   if (w.closed) throw io::IoError(w.path, "cannot finish the bag", EIO, "an earlier write failed");
   errno = 0;
   try {
-    w.bag.close();
+    w.bag->close();
   } catch (const std::exception& e) {
-    io::IoError error = bagError(w.path, "cannot finish the bag", e);
+    const int error = errno;
     w.discard();
-    throw error;
+    throwBagError(w.path, "cannot finish the bag", e, error);
   }
   w.closed = true;
   if (std::rename(w.partial_path.c_str(), w.path.c_str()) != 0) {

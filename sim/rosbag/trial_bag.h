@@ -46,7 +46,8 @@ class TrialBagRecorder {
   TrialBagRecorder& operator=(const TrialBagRecorder&) = delete;
 
   /// Writes the frame `trial` has just sensed and decided on (call it from the trial's frame
-  /// observer, when the robot stands where the frame was taken).
+  /// observer, when the robot stands where the frame was taken). Throws io::IoError when the bag
+  /// cannot take it (the partial file is then gone).
   void addFrame(const experiment::Trial& trial);
   /// Closes the bag and moves it into place. Throws io::IoError.
   void finish();

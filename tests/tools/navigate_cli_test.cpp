@@ -162,7 +162,7 @@ TEST_F(NavigateCli, ABadBagLeavesEarlierResultsInPlaceEvenWithOverwrite) {
 
 TEST_F(NavigateCli, RefusesABagOutInAMissingFolder) {
   expectRefused(bag("small.bag"), "--bag-out " + (dir_ / "missing" / "out.bag").string(),
-                "out.bag: cannot create the bag");
+                "out.bag: no folder");
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 // also real ones (tmpfs) where the machine lets the test mount them.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <utility>
@@ -118,7 +119,7 @@ TEST_F(WriteFailureCatalogue, EveryFileOfAStudyThatCannotBeWrittenStopsItForARes
     expectIoFailure(runCli(study(out), failing(c.fault)),
                     "corridor-sim: study: " + (out / file).string() + ": " + kFull + "; " +
                         std::to_string(c.kept) +
-                        " trials kept in the journal; free space and run: corridor-sim study "
+                        " finished trials are kept; free space and run: corridor-sim study "
                         "--resume " +
                         out.string(),
                     out, c.fault);
@@ -178,11 +179,14 @@ TEST_F(WriteFailureCatalogue, MergeNamesTheFileItCannotWrite) {
     expectIoFailure(runCli("merge " + shard.string() + " --out " + out.string(), failing(file)),
                     "corridor-sim: merge: " + (out / file).string() + ": " + kFull, out, file);
   }
-  const fs::path out = dir_ / "merged_top";
-  expectIoFailure(
-      runCli("merge " + shard.string() + " --out " + out.string(), failing("top_a.png")),
-      "corridor-sim: merge: pictures not written: " + (out / "top_a.png").string() + ": " + kFull,
-      out, "top_a.png");
+  for (const std::string picture : {"top_a.png", "sweep.svg", "success_map.pdf"}) {
+    const fs::path out = dir_ / ("merged_" + picture);
+    expectIoFailure(
+        runCli("merge " + shard.string() + " --out " + out.string(), failing(picture)),
+        "corridor-sim: merge: pictures not written: " + (out / picture).string() + ": " + kFull,
+        out, picture);
+    EXPECT_EQ(readWholeFile(out / "trials.jsonl"), readWholeFile(shard / "trials.jsonl"));
+  }
 }
 
 TEST_F(WriteFailureCatalogue, EveryFileOfTheOneTrialCommandsIsNamedAndTheTrialStillReported) {
@@ -350,13 +354,12 @@ TEST_F(FullDisk, AFrameThatFillsTheDiskIsNamed) {
   EXPECT_NE(r.output.find("No space left on device"), std::string::npos) << r.output;
 }
 
-TEST_F(WriteFailureCatalogue, AReadOnlyFolderAndAFileInTheWayNameTheReason) {
+TEST_F(WriteFailureCatalogue, AReadOnlyFolderNamesTheReason) {
   SmallDisk read_only(dir_ / "ro", 16, true);
   if (!read_only.mounted()) {
     GTEST_SKIP() << read_only.refusal();
   }
   const std::string ro = (dir_ / "ro").string();
-  const std::string file = write("a_file", "x");
   struct Case {
     std::string command;
     std::string line;
@@ -372,10 +375,56 @@ TEST_F(WriteFailureCatalogue, AReadOnlyFolderAndAFileInTheWayNameTheReason) {
        "corridor-sim: run: --bag: " + ro + "/t.bag: cannot create the bag: Read-only file system"},
       {"video " + scenario_ + " --out " + ro + "/v.mp4",
        "corridor-sim: video: " + ro + "/v.mp4: cannot create: Read-only file system"},
-      {study(file + "/s"),
-       "corridor-sim: --out: " + file + "/s: cannot create the folder: Not a directory"},
   };
   for (const Case& c : cases) expectIoFailure(runCli(c.command), c.line, ro, c.command);
+}
+
+TEST_F(WriteFailureCatalogue, AnOutFolderUnderAFileNamesTheReason) {
+  const std::string file = write("a_file", "x");
+  expectIoFailure(runCli(study(file + "/s")),
+                  "corridor-sim: --out: " + file + "/s: cannot create the folder: Not a directory",
+                  dir_, "under a file");
+}
+
+// A shell prefix that runs the command with files limited to `bytes` (RLIMIT_FSIZE, SIGXFSZ
+// ignored): without a disk to mount, it fails the writes of librosbag and FFmpeg as a full disk
+// would, at any byte.
+std::string fileSizeLimit(std::uintmax_t bytes) {
+  const std::string n = std::to_string(bytes);
+  return "trap '' XFSZ; prlimit --fsize=" + n + ":" + n;
+}
+
+TEST_F(WriteFailureCatalogue, ABagOrVideoPastTheFileSizeLimitIsRemovedAndTheTrialStillReported) {
+  const std::string limit = fileSizeLimit(40000);
+  const fs::path out = dir_ / "limited";
+  fs::create_directories(out);
+  for (const std::string& command : {"run " + scenario_ + " --bag " + (out / "t.bag").string(),
+                                     "video " + scenario_ + " --out " + (out / "v.mp4").string()}) {
+    const CliResult r = runCli(command, limit);
+    const std::string name = command.substr(0, command.find(' '));
+    expectIoFailure(r, "corridor-sim: " + name, out, command);
+    EXPECT_NE(r.output.find("File too large"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("timeout at 0.5"), std::string::npos) << r.output;
+    EXPECT_TRUE(fs::is_empty(out)) << command;
+  }
+}
+
+TEST_F(WriteFailureCatalogue, ABagCutShortWhileItsIndexIsWrittenIsRemoved) {
+  const fs::path whole = dir_ / "whole.bag";
+  ASSERT_EQ(runCli("run " + scenario_ + " --bag " + whole.string()).status, 1);
+  const std::uintmax_t size = fs::file_size(whole);
+  const fs::path out = dir_ / "short";
+  fs::create_directories(out);
+  // One byte short: the last buffered bytes fail as the file closes; 3000 short: the index fails.
+  for (const std::uintmax_t missing : {1u, 3000u}) {
+    const CliResult r = runCli("run " + scenario_ + " --bag " + (out / "t.bag").string(),
+                               fileSizeLimit(size - missing));
+    expectIoFailure(r,
+                    "corridor-sim: run: --bag: " + (out / "t.bag").string() +
+                        ": cannot finish the bag: File too large",
+                    out, std::to_string(missing) + " bytes short");
+    EXPECT_TRUE(fs::is_empty(out)) << missing;
+  }
 }
 
 TEST_F(WriteFailureCatalogue, AResultsFolderJournalOrBagThatCannotBeReadIsNamed) {

@@ -8,8 +8,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <set>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "sim/experiment/proportion_statistics.h"
@@ -165,7 +168,21 @@ TEST(SweepPlot, IsWrittenAsPngSvgAndPdfThatTheirToolsRead) {
       std::filesystem::temp_directory_path() / ("corridor_sweep_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::string stem = (dir / "sweep").string();
-  writeSweepPlot(crowdedPoints(), "sun sweep: success rate", "sun irradiance, W/m\u00b2", stem);
+  const PlotFiles files =
+      writeSweepPlot(crowdedPoints(), "sun sweep: success rate", "sun irradiance, W/m\u00b2", stem);
+  EXPECT_EQ(files.written, (std::vector<std::string>{stem + ".png", stem + ".svg", stem + ".pdf"}));
+  EXPECT_TRUE(files.failures.empty());
+  // Equal plots are equal bytes: the PDF's creation date is fixed. (An SVG names its group after
+  // Cairo's count of surfaces in the process, equal for equal runs but not within one.)
+  const PlotFiles again = writeSweepPlot(crowdedPoints(), "sun sweep: success rate",
+                                         "sun irradiance, W/m\u00b2", stem + "_again");
+  for (const char* extension : {".png", ".pdf"}) {
+    std::ifstream first(stem + extension, std::ios::binary),
+        second(stem + "_again" + extension, std::ios::binary);
+    const std::string a((std::istreambuf_iterator<char>(first)), std::istreambuf_iterator<char>());
+    const std::string b((std::istreambuf_iterator<char>(second)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(a, b) << extension;
+  }
   const std::string quiet = " > /dev/null 2>&1";
   EXPECT_EQ(std::system(("xmllint --noout " + stem + ".svg" + quiet).c_str()), 0);
   EXPECT_EQ(std::system(("pdfinfo " + stem + ".pdf" + quiet).c_str()), 0);
