@@ -3,6 +3,7 @@
 #include "sim/rosbag/trial_bag.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <Eigen/Geometry>
@@ -11,10 +12,13 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <string>
 
 #include "sim/io/depth_export.h"
+#include "sim/io/io_error.h"
 #include "sim/rosbag/bag_poses.h"
 #include "sim/rosbag/bag_reader.h"
+#include "sim/rosbag/bag_writer.h"
 #include "sim/spec/scenario_spec.h"
 #include "tests/sim/rosbag/recorded_trial.h"
 
@@ -223,6 +227,41 @@ TEST(TrialBag, AFailedWriteLeavesNoFile) {
   {
     TrialBagRecorder unfinished(dir + "/unfinished.bag");
   }  // destroyed without finish(): the partial file goes with it
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+  std::filesystem::remove_all(dir);
+}
+
+// Closes, behind librosbag's back, every descriptor of this process open on `path`: what a
+// failed fclose leaves, a FILE whose descriptor is gone.
+void closeDescriptorsOf(const std::string& path) {
+  struct stat target {};
+  ASSERT_EQ(::stat(path.c_str(), &target), 0);
+  for (const auto& entry : std::filesystem::directory_iterator("/proc/self/fd")) {
+    const int fd = std::stoi(entry.path().filename().string());
+    struct stat s {};
+    if (fd > 2 && ::fstat(fd, &s) == 0 && s.st_dev == target.st_dev && s.st_ino == target.st_ino)
+      ::close(fd);
+  }
+}
+
+TEST(TrialBag, ABagThatLostItsFileIsGivenUpWithoutACrashAndLeavesNoFile) {
+  const std::string dir = testing::scratchFolder("trial_bag_lost_file");
+  const std::string path = dir + "/lost.bag";
+  {
+    BagWriter writer(path);
+    writer.writeBool("/flag", 1.0, true);
+    closeDescriptorsOf(path + ".partial");
+    // Its index cannot be written and no descriptor is left to point elsewhere: the Bag is kept
+    // aside, never closed again, and the error names the bag.
+    try {
+      writer.close();
+      ADD_FAILURE() << "a bag without its file was finished";
+    } catch (const io::IoError& e) {
+      EXPECT_EQ(e.path(), path);
+      EXPECT_EQ(std::string(e.what()).rfind(path + ": cannot finish the bag: ", 0), 0u) << e.what();
+    }
+    EXPECT_THROW(writer.writeBool("/flag", 2.0, true), io::IoError);
+  }
   EXPECT_TRUE(std::filesystem::is_empty(dir));
   std::filesystem::remove_all(dir);
 }
