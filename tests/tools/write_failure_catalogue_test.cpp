@@ -5,8 +5,10 @@
 // injected with the CORRIDOR_TEST_FAIL_WRITE hook; the full disk and the read-only folder are
 // also real ones (tmpfs) where the machine lets the test mount them.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <utility>
@@ -425,6 +427,30 @@ TEST_F(WriteFailureCatalogue, ABagCutShortWhileItsIndexIsWrittenIsRemoved) {
                     out, std::to_string(missing) + " bytes short");
     EXPECT_TRUE(fs::is_empty(out)) << missing;
   }
+}
+
+TEST_F(WriteFailureCatalogue, AFolderOrFileThisUserMayNotUseNamesTheReason) {
+  const fs::path done = dir_ / "done";
+  ASSERT_EQ(runCli(study(done)).status, 0);
+  // Root passes every file mode: run as nobody then, so that the modes hold.
+  const bool root = ::geteuid() == 0;
+  if (root && std::system("command -v setpriv > /dev/null") != 0) {
+    GTEST_SKIP() << "running as root without setpriv to drop to another user";
+  }
+  const std::string other_user = root ? "setpriv --reuid=65534 --regid=65534 --clear-groups" : "";
+  const fs::path locked = dir_ / "locked";  // root's own, or read-only for its owner
+  fs::create_directories(locked);
+  if (!root) fs::permissions(locked, fs::perms::owner_read | fs::perms::owner_exec);
+  fs::permissions(done / "study.json", fs::perms::none);
+  expectIoFailure(runCli(study(locked / "s"), other_user),
+                  "corridor-sim: --out: " + (locked / "s").string() +
+                      ": cannot create the folder: Permission denied",
+                  locked, "a folder it may not write");
+  expectIoFailure(runCli("merge " + done.string() + " --out " + (dir_ / "m").string(), other_user),
+                  "corridor-sim: merge: " + (done / "study.json").string() +
+                      ": cannot open for reading: Permission denied",
+                  dir_, "a file it may not read");
+  fs::permissions(locked, fs::perms::owner_all);
 }
 
 TEST_F(WriteFailureCatalogue, AResultsFolderJournalOrBagThatCannotBeReadIsNamed) {
