@@ -438,6 +438,11 @@ TEST_F(WriteFailureCatalogue, AFolderOrFileThisUserMayNotUseNamesTheReason) {
     GTEST_SKIP() << "running as root without setpriv to drop to another user";
   }
   const std::string other_user = root ? "setpriv --reuid=65534 --regid=65534 --clear-groups" : "";
+  // Nobody must reach the binary, the shipped worlds and this study (a checkout in /root, or a
+  // umask of 077, would hide them).
+  if (root && runCli("validate " + study_, other_user).status != 0) {
+    GTEST_SKIP() << "user nobody cannot run " << kExe << " on " << study_;
+  }
   const fs::path locked = dir_ / "locked";  // root's own, or read-only for its owner
   fs::create_directories(locked);
   if (!root) fs::permissions(locked, fs::perms::owner_read | fs::perms::owner_exec);
