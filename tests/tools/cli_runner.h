@@ -13,6 +13,8 @@
 #include <sstream>
 #include <string>
 
+#include "tests/support/scratch_folder.h"
+
 namespace corridor::testing {
 
 inline const std::string kSource = CORRIDOR_SOURCE_DIR;
@@ -50,14 +52,6 @@ inline std::string shortNightScenarioYaml(const std::string& time_limit_s) {
          time_limit_s + "}\n";
 }
 
-/// The whole content of a file ("" when it cannot be read).
-inline std::string readWholeFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 /// Every file of a folder with its bytes: what "unchanged byte for byte" compares.
 inline std::map<std::string, std::string> folderContents(const std::filesystem::path& dir) {
   std::map<std::string, std::string> files;
@@ -65,24 +59,5 @@ inline std::map<std::string, std::string> folderContents(const std::filesystem::
     files[entry.path().filename().string()] = readWholeFile(entry.path());
   return files;
 }
-
-/// A fixture with a scratch folder named after the test, removed afterwards.
-class ScratchFolderTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("corridor_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  /// Writes `text` (any bytes) to the scratch file `name` and returns its path.
-  std::string write(const std::string& name, const std::string& text) {
-    const auto path = dir_ / name;
-    std::ofstream(path, std::ios::binary) << text;
-    return path.string();
-  }
-  std::filesystem::path dir_;
-};
 
 }  // namespace corridor::testing

@@ -30,16 +30,8 @@ int lines(const std::string& text) {
   return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
 }
 
-class SnapshotCli : public ::testing::Test {
+class SnapshotCli : public corridor::testing::ScratchFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("corridor_snapshot_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  [[nodiscard]] std::string path(const std::string& name) const { return (dir_ / name).string(); }
   // The paper's scenario, but a trial that times out after `seconds`: a quick failure.
   [[nodiscard]] std::string shortScenario(double seconds) const {
     std::ifstream in(kScenario);
@@ -57,7 +49,6 @@ class SnapshotCli : public ::testing::Test {
     std::ofstream(file) << yaml;
     return file;
   }
-  fs::path dir_;
 };
 
 TEST_F(SnapshotCli, TopAndChaseViewsHaveTheirSizes) {

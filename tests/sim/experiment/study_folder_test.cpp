@@ -11,29 +11,21 @@
 #include "sim/experiment/build_identity_json.h"
 #include "sim/experiment/study.h"
 #include "sim/experiment/trial_record_json.h"
+#include "tests/support/scratch_folder.h"
 
 namespace corridor::sim {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string readWholeFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::readWholeFile;
 
 // A study of two conditions, four trials each, and the records of its trials as a run would
 // leave them (the seeds the study derives, nothing simulated).
-class StudyFolderTest : public ::testing::Test {
+class StudyFolderTest : public testing::ScratchFolderTest {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("study_folder_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    ScratchFolderTest::SetUp();
     study_.name = "folder_study";
     study_.trials = 4;
     study_.seed = 42;
@@ -43,8 +35,6 @@ class StudyFolderTest : public ::testing::Test {
       study_.conditions.push_back(c);
     }
   }
-  void TearDown() override { fs::remove_all(dir_); }
-
   experiment::TrialRecord record(const std::string& condition, int trial) const {
     experiment::TrialRecord r;
     r.condition = condition;
@@ -62,7 +52,6 @@ class StudyFolderTest : public ::testing::Test {
     return experiment::describeStudy(study_, (folder / "study.yaml").string(), shard, shards);
   }
 
-  fs::path dir_;
   spec::StudySpec study_;
 };
 

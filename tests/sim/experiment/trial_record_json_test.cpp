@@ -1,6 +1,7 @@
 #include "sim/experiment/trial_record_json.h"
 #include "sim/io/atomic_file.h"
 #include "sim/io/line_journal.h"
+#include "tests/support/scratch_folder.h"
 
 #include <gtest/gtest.h>
 
@@ -99,29 +100,9 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 }
 
 // A fresh folder per test, removed afterwards.
-class TrialRecordJsonFiles : public ::testing::Test {
+class TrialRecordJsonFiles : public testing::ScratchFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("trial_record_json_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string write(const std::string& name, const std::string& contents) {
-    const std::string path = (dir_ / name).string();
-    std::ofstream(path, std::ios::binary) << contents;
-    return path;
-  }
-  static std::string slurp(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
-  fs::path dir_;
+  static std::string slurp(const std::string& path) { return testing::readWholeFile(path); }
 };
 
 TEST(TrialRecordJson, LineHasTheKeysInTheFixedOrderOnOneLine) {

@@ -14,6 +14,7 @@
 #include "sim/io/line_journal.h"
 #include "sim/io/read_file.h"
 #include "sim/io/write_fault.h"
+#include "tests/support/scratch_folder.h"
 #include "tests/support/small_disk.h"
 
 namespace corridor::sim::io {
@@ -21,18 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class FileIo : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("corridor_io_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
-};
+using FileIo = corridor::testing::ScratchFolderTest;
 
 std::string errorOf(const std::function<void()>& f) {
   try {
