@@ -58,6 +58,7 @@ void setIrCameraConstants(const IrCamera& camera, const KinectParams& params,
   sc.inverse_electrons_per_count = static_cast<float>(1.0 / params.electrons_per_dn);
   sc.gamma_mean = static_cast<float>(camera.gammaMean());
   sc.window_dots = static_cast<float>(params.window_dots);
+  sc.sqrt_window_dots = std::sqrt(sc.window_dots);
   sc.gamma_cdf = tables.gamma_cdf.data();
   sc.window_keep = tables.window_keep.data();
   sc.detect = tables.detect.data();
@@ -261,6 +262,7 @@ Kinect::Impl::Impl(const KinectParams& params, const nav::CameraMount& mount, st
   constexpr float kNoCap = std::numeric_limits<float>::infinity();
   SourceTermConstants& sc = source_constants_;
   sc.contrast_keep_floor = f.light ? 0.0f : 1.0f;
+  sc.light_fault = f.light;
   sc.axial_sigma_cap = f.axial_noise ? kNoCap : 0.0f;
   sc.edge_jump_fraction = static_cast<float>(params_.edge_jump_fraction);
   sc.edge_keep = f.edge_dropout ? static_cast<float>(1.0 - params_.edge_dropout_probability) : 1.0f;

@@ -84,9 +84,9 @@ inline void sourceTermsOfPixel(SourceTermArrays a, int angle_count, SourceTermCo
   const bool saturated = window_keep < 0.5f;
   const bool low_contrast = !saturated & (detect < 0.5f);
   const float clipped = std::max(std::min(signal, c.full_scale_counts - background), 0.0f);
-  const float pattern_snr = std::sqrt(c.window_dots) * clipped / noise;
-  const bool hidden = (c.detect[tableEntry(pattern_snr, c.snr_index_scale, c.table_size)] < 0.5f) &
-                      (c.contrast_keep_floor < 0.5f);
+  const float pattern_snr = c.sqrt_window_dots * clipped / noise;
+  const bool hidden =
+      (c.detect[tableEntry(pattern_snr, c.snr_index_scale, c.table_size)] < 0.5f) & c.light_fault;
   const auto light_loss = static_cast<std::uint8_t>(((surface & saturated) ? kSaturated : 0) |
                                                     ((surface & low_contrast) ? kLowContrast : 0) |
                                                     ((surface & hidden) ? kPatternHidden : 0));

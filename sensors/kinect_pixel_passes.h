@@ -158,6 +158,7 @@ struct SourceTermConstants {
   float inverse_electrons_per_count = 1.0f / 30.9f;
   float gamma_mean = 0.89f;
   float window_dots = 81.0f;
+  float sqrt_window_dots = 9.0f;  ///< std::sqrt(window_dots), once a frame rather than per pixel
   const float* gamma_cdf = nullptr;
   const float* window_keep = nullptr;
   const float* detect = nullptr;
@@ -166,6 +167,8 @@ struct SourceTermConstants {
   float snr_index_scale = 1.0f;
   /// The light's keep probability is raised to at least this: 0 with the light fault on, 1 off.
   float contrast_keep_floor = 0.0f;
+  /// Whether the light fault is on: only then does the light hide the pattern.
+  bool light_fault = true;
   /// The axial sigma is capped here: infinity with axial noise on, 0 off.
   float axial_sigma_cap = 1e30f;
 };
