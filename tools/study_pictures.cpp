@@ -51,11 +51,11 @@ void addPlot(StudyPictures& pictures, const sim::render::PlotFiles& files, const
 // The sweep plot; whether there is one.
 bool drawSweepPlot(StudyPictures& pictures, const std::filesystem::path& dir,
                    const sim::experiment::StudyDescription& description,
-                   const std::vector<sim::experiment::TrialRecord>& records) {
+                   const std::vector<sim::experiment::ConditionSummary>& summaries) {
+  if (description.sweep_axis.empty()) return false;
   // A shard that owns no trial of any condition has no point to draw.
-  const auto points =
-      sim::render::sweepPoints(sim::experiment::summariseStudy(description, records));
-  if (description.sweep_axis.empty() || points.empty()) return false;
+  const auto points = sim::render::sweepPoints(summaries);
+  if (points.empty()) return false;
   addPlot(pictures,
           sim::render::writeSweepPlot(points, description.name + ": success rate",
                                       description.sweep_axis, (dir / "sweep").string()),
@@ -69,14 +69,14 @@ bool drawSweepPlot(StudyPictures& pictures, const std::filesystem::path& dir,
 void drawSuccessMap(StudyPictures& pictures, const std::filesystem::path& dir,
                     const sim::experiment::StudyDescription& description,
                     const sim::spec::StudySpec& study,
-                    const std::vector<sim::experiment::TrialRecord>& records) {
+                    const std::vector<sim::experiment::ConditionSummary>& summaries) {
+  if (study.map_x_axis.empty()) return;
   std::map<std::string, sim::spec::MapPoint> points;
   for (const auto& c : study.conditions) {
     if (c.map_point) points[c.name] = *c.map_point;
   }
-  const auto summaries = sim::experiment::summariseStudy(description, records);
   const auto cells = sim::render::successMapCells(summaries, points);
-  if (study.map_x_axis.empty() || cells.empty()) return;
+  if (cells.empty()) return;
   append(pictures.report_lines, {""});
   addPlot(
       pictures,
@@ -122,9 +122,10 @@ StudyPictures drawStudyPictures(const std::filesystem::path& dir,
   StudyPictures pictures;
   const char* what = "the plots";
   try {
-    const bool plot = drawSweepPlot(pictures, dir, description, records);
+    const auto summaries = sim::experiment::summariseStudy(description, records);
+    const bool plot = drawSweepPlot(pictures, dir, description, summaries);
     if (study == nullptr) return pictures;
-    drawSuccessMap(pictures, dir, description, *study, records);
+    drawSuccessMap(pictures, dir, description, *study, summaries);
     what = "the top views";
     drawTopViews(pictures, dir, *study, records, plot);
   } catch (const std::runtime_error& e) {

@@ -105,16 +105,7 @@ StudySpec readStudy(const NodeRef& root) {
   StudySpec s;
   s.source_file = root.file();
   s.name = map.string("name");
-  if (auto axis = map.optional("sweep_axis")) {
-    s.sweep_axis = axis->asString();
-    const bool printable = std::all_of(s.sweep_axis.begin(), s.sweep_axis.end(),
-                                       [](char ch) { return ch >= ' ' && ch <= '~'; });
-    if (s.sweep_axis.empty() || !printable) {
-      axis->fail(
-          "a sweep axis must be a non-empty label of printable ASCII (the plot's font has "
-          "no other letters)");
-    }
-  }
+  if (auto axis = map.optional("sweep_axis")) s.sweep_axis = printableLabel(*axis);
   if (auto axes = map.optional("map_axes")) {
     MapReader a(*axes);
     s.map_x_axis = printableLabel(a.required("x"));
