@@ -64,6 +64,18 @@ TEST(IrCamera, ABackgroundNearFullScaleSaturatesAPatternThatWouldShowAtNight) {
   EXPECT_LT(camera.verdict(300.0, 900.0).keep(), 0.01);
 }
 
+TEST(IrCamera, ClippedDotsOnADarkBackgroundStillShowThePatternToTheFirmware) {
+  const IrCamera camera{KinectParams{}};
+  // 2000-count dots saturate the depth, yet clipped at full scale they stand far out of a dark
+  // background: the firmware still sees its pattern.
+  EXPECT_LT(camera.verdict(2000.0, 0.0).keep(), 1e-9);
+  EXPECT_GT(camera.verdict(2000.0, 0.0).pattern_detect, 0.999);
+  // Under a background at full scale nothing is left between the dots and the light.
+  EXPECT_LT(camera.verdict(300.0, 1023.0).pattern_detect, 0.01);
+  // A faint dot in the dark is lost to noise for the depth and the firmware alike.
+  EXPECT_NEAR(camera.verdict(3.0, 0.0).pattern_detect, camera.verdict(3.0, 0.0).detect, 1e-12);
+}
+
 // Lambert's form factor from a point at height c above a corner of an a x b rectangle parallel to
 // the receiver (Howell's catalogue, configuration A-3, derived independently of the code).
 double cornerFormFactor(double a, double b, double c) {

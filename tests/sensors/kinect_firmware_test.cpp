@@ -201,7 +201,12 @@ TEST_F(SunlitWall, DotsClippedOnANearWallInTheDarkStillShowThePattern) {
   EXPECT_GT(s.saturated, s.pixels / 2);
   EXPECT_EQ(s.pattern_hidden, 0);
   EXPECT_EQ(kinect.firmware().restarts(), 0);
-  // With the light fault off nothing hides the pattern, in the sun or not.
+  // In the sun the same wall hides the pattern where it is lit, with the light fault on...
+  Kinect sunlit(p, levelMount(), 1);
+  sunlit.setEnvironment(environment());
+  ASSERT_TRUE(sunlit.stream(caster, Eigen::Isometry3d::Identity(), 0, 0.0, frame));
+  EXPECT_GT(sunlit.lastStats().pattern_hidden, s.pixels / 4);
+  // ...and with it off nothing hides the pattern.
   p.faults.light = false;
   Kinect unlit(p, levelMount(), 1);
   unlit.setEnvironment(environment());
