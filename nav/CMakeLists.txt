@@ -21,6 +21,7 @@ add_library(corridor_nav
   nearness_diagram.cpp
   occupancy_grid.cpp
   perception.cpp
+  paper_controller.cpp
   param_fields.cpp
   perception_params.cpp
   perception_status.cpp

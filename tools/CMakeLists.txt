@@ -2,6 +2,7 @@ find_package(CLI11 REQUIRED)
 
 add_executable(corridor-sim
   capture_command.cpp
+  cli_controllers.cpp
   cli_flags.cpp
   corridor_sim_main.cpp
   drive_command.cpp

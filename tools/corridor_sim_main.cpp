@@ -13,6 +13,7 @@
 
 #include "nav/perception.h"
 #include "sensors/kernel_paths.h"
+#include "sim/experiment/controller_catalogue.h"
 #include "sim/io/io_error.h"
 #include "sim/io/write_fault.h"
 #include "tools/capture_command.h"
@@ -62,6 +63,10 @@ int runGuarded(const std::string& command, const std::function<int()>& run) {
     return checkedStandardOutput(command, run());
   } catch (const corridor::sim::io::IoError& e) {
     return tools::reportIoError(command, e, std::cerr);
+  } catch (const corridor::sim::experiment::ControllerSetupError& e) {
+    // A controller named by the user's scenario: their input, located in their file.
+    std::cerr << "corridor-sim: " << command << ": " << e.what() << '\n';
+    return tools::kBadInput;
   } catch (const std::exception& e) {
     std::cerr << "corridor-sim: " << command << ": internal error: " << e.what() << '\n';
   } catch (...) {

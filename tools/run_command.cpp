@@ -1,3 +1,4 @@
+#include "tools/cli_controllers.h"
 #include "tools/run_command.h"
 
 #include <CLI/CLI.hpp>
@@ -89,11 +90,14 @@ int runTrialCommand(const RunOptions& options, std::ostream& out, std::ostream& 
   if (!options.bag_file.empty() &&
       !outputFileWritable("run: --bag", options.bag_file, options.overwrite, errors))
     return kBadInput;
+  // Made before any folder is: a controller the program cannot make leaves nothing behind.
+  auto controller = cliControllers().make(scenario);
   if (!options.out_dir.empty()) {
     const int made = prepareResultFolder(options.out_dir, options.overwrite, errors);
     if (made != 0) return made;
   }
-  sim::experiment::Trial trial(scenario, selection->seed, selection->condition, selection->index);
+  sim::experiment::Trial trial(scenario, selection->seed, std::move(controller),
+                               selection->condition, selection->index);
   // A bag the disk refuses stops recording, not the trial: its outcome is still reported.
   std::optional<sim::io::IoError> bag_failure;
   if (options.bag_file.empty()) {

@@ -1,3 +1,4 @@
+#include "tools/cli_controllers.h"
 #include "tools/snapshot_command.h"
 
 #include <CLI/CLI.hpp>
@@ -74,11 +75,12 @@ int runSnapshotCommand(const SnapshotOptions& options, std::ostream& out, std::o
   const auto selection =
       selectTrial("snapshot", options.scenario_file, options.condition, options.seed, errors);
   if (!selection) return 2;
+  auto controller = cliControllers().make(selection->scenario);
   const int prepared = preparePngPath(options.out_file, errors);
   if (prepared != 0) return prepared;
 
-  sim::experiment::Trial trial(selection->scenario, selection->seed, selection->condition,
-                               selection->index);
+  sim::experiment::Trial trial(selection->scenario, selection->seed, std::move(controller),
+                               selection->condition, selection->index);
   if (options.at_s) {
     trial.runUntil(*options.at_s);
     reportEarlyEnd(trial, *options.at_s, out);
@@ -107,11 +109,12 @@ int runFramesCommand(const FramesOptions& options, std::ostream& out, std::ostre
   const auto selection =
       selectTrial("frames", options.scenario_file, options.condition, options.seed, errors);
   if (!selection) return 2;
+  auto controller = cliControllers().make(selection->scenario);
   const int made = prepareResultFolder(options.out_dir, options.overwrite, errors);
   if (made != 0) return made;
 
-  sim::experiment::Trial trial(selection->scenario, selection->seed, selection->condition,
-                               selection->index);
+  sim::experiment::Trial trial(selection->scenario, selection->seed, std::move(controller),
+                               selection->condition, selection->index);
   trial.runUntil(options.at_s);
   // The first frame is taken by the first step: "--at 0" means that one.
   if (trial.lastFrame().depth_m.empty()) trial.step();
@@ -126,7 +129,7 @@ int runFramesCommand(const FramesOptions& options, std::ostream& out, std::ostre
     panel.writePng((dir / "panel.png").string());
     sim::io::writeFileAtomically(
         (dir / "nav.json").string(),
-        sim::io::navigatorRecordJson(trial.navigation(), trial.navigator().perception().result()));
+        sim::io::navigatorRecordJson(trial.navigation(), sim::render::navigatorOrNone(trial).perception().result()));
     sim::io::writeFileAtomically((dir / "stats.txt").string(), trialFrameStatsText(trial));
   } catch (const sim::io::IoError& e) {
     return reportIoError("frames", e, errors);

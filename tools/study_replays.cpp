@@ -1,3 +1,4 @@
+#include "tools/cli_controllers.h"
 #include "tools/study_replays.h"
 
 #include <stdexcept>
@@ -46,8 +47,10 @@ int replayStudyTrials(const sim::spec::StudySpec& study,
     const std::string path = (dir / (prefix + "_" + record.condition + "_" +
                                      std::to_string(record.trial) + "." + extension))
                                  .string();
-    sim::experiment::Trial trial(sim::experiment::trialScenario(study, *condition, record.trial),
-                                 record.seed, record.condition, record.trial);
+    const sim::spec::ScenarioSpec scenario =
+        sim::experiment::trialScenario(study, *condition, record.trial);
+    sim::experiment::Trial trial(scenario, record.seed, cliControllers().make(scenario),
+                                 record.condition, record.trial);
     try {
       if (sim::experiment::toJsonLine(recorder(trial, path)) !=
           sim::experiment::toJsonLine(record)) {

@@ -1,3 +1,4 @@
+#include "tools/cli_controllers.h"
 #include "tools/video_command.h"
 
 #include <CLI/CLI.hpp>
@@ -42,7 +43,8 @@ int videoCommand(const VideoOptions& o, std::ostream& out, std::ostream& errors)
   if (!outputFileWritable("video: --out", o.out_file, o.overwrite, errors)) return kBadInput;
   const auto selection = selectTrial("video", o.scenario_file, o.condition, o.seed, errors);
   if (!selection) return kBadInput;
-  sim::experiment::Trial trial(selection->scenario, selection->seed, selection->condition,
+  sim::experiment::Trial trial(selection->scenario, selection->seed,
+                               cliControllers().make(selection->scenario), selection->condition,
                                selection->index);
   try {
     const auto& r = sim::video::runTrialIntoVideo(

@@ -3,6 +3,7 @@
 add_library(corridor_experiment
   build_identity.cpp
   build_identity_json.cpp
+  controller_catalogue.cpp
   failure_cause.cpp
   frame_evidence.cpp
   proportion_statistics.cpp

@@ -1,5 +1,6 @@
 #include "sim/experiment/failure_cause.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <span>
@@ -197,7 +198,9 @@ FailureCause navigationCause(Frames window, const FailureCauseRules& rules) {
 FailureCause failureCause(const TrialRecord& record, const std::vector<FrameEvidence>& frames,
                           const FailureCauseRules& rules) {
   rules.validate();
-  if (record.outcome == TrialOutcome::kSuccess || record.outcome == TrialOutcome::kRunning) {
+  // A controller's error is its own cause, written in the record's controller_error.
+  if (record.outcome == TrialOutcome::kSuccess || record.outcome == TrialOutcome::kRunning ||
+      record.outcome == TrialOutcome::kControllerError) {
     return FailureCause::kNone;
   }
   const bool collision =
@@ -207,6 +210,14 @@ FailureCause failureCause(const TrialRecord& record, const std::vector<FrameEvid
       collision ? contactEvidence(lastFrames(frames, record.time_s, rules.contact_window_s),
                                   record.collision_body, rules)
                 : ContactEvidence{};
+  const bool stack_seen = std::all_of(frames.begin(), frames.end(),
+                                      [](const FrameEvidence& f) { return f.stack_seen; });
+  // Without the paper's stack nothing tells what the controller mapped or perceived.
+  if (!stack_seen) {
+    if (collision && !contact.in_view) return FailureCause::kObstacleOutOfView;
+    if (progressStalled(record, rules)) return FailureCause::kProgressStalled;
+    return FailureCause::kUnknown;
+  }
   if (collision && contact.in_view && !contact.in_grid) return FailureCause::kObstacleUnseen;
   const Frames window = lastFrames(frames, record.time_s, rules.window_s);
   if (floorLost(window, rules)) return FailureCause::kFloorLost;

@@ -33,6 +33,10 @@ struct FrameEvidence {
   double heading_rad = 0.0;  ///< true yaw in the world frame (0: down the corridor, +x)
   /// Every body in view or in the grid this frame (a body not listed was neither).
   std::vector<BodyEvidence> bodies;
+  /// False when a controller other than the paper's stack drove: perception, status, the
+  /// followed line and the bodies' in_grid then say nothing, and only the rules that read the
+  /// stream, the view and the progress apply.
+  bool stack_seen = true;
 };
 
 /// The thresholds of the rules (see failureCause). Defaults as docs/studies.md states them.

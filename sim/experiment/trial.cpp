@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -12,6 +13,7 @@
 #include "sim/casting/kinect_environment.h"
 #include "sim/casting/raster_ray_caster.h"
 #include "sim/casting/sun_patches.h"
+#include "sim/experiment/controller_catalogue.h"
 #include "sim/experiment/sun_exposure.h"
 #include "sim/experiment/trial_draws.h"
 #include "sim/physics/solid_mesh.h"
@@ -21,6 +23,9 @@ namespace corridor::sim::experiment {
 namespace {
 
 constexpr double kTrajectoryPeriodS = 0.1;
+
+// The first line of a message, which a record keeps.
+std::string firstLine(const std::string& text) { return text.substr(0, text.find('\n')); }
 
 }  // namespace
 
@@ -38,7 +43,13 @@ struct Trial::Sensing {
 
 Trial::Trial(const spec::ScenarioSpec& scenario, std::uint64_t trial_seed, std::string condition,
              int index)
-    : scenario_(scenario), lighting_(scenario.lighting) {
+    : Trial(scenario, trial_seed, ControllerCatalogue().make(scenario), std::move(condition),
+            index) {}
+
+Trial::Trial(const spec::ScenarioSpec& scenario, std::uint64_t trial_seed,
+             std::unique_ptr<nav::Controller> controller, std::string condition, int index)
+    : scenario_(scenario), lighting_(scenario.lighting), controller_(std::move(controller)) {
+  if (!controller_) throw std::invalid_argument("Trial: the controller is null");
   // Everything random about the set-up is drawn in one place; here it is only applied.
   const TrialDraws draws = drawTrial(scenario_, trial_seed);
   spec::WorldSpec world_spec = scenario_.world;
@@ -56,7 +67,7 @@ Trial::Trial(const spec::ScenarioSpec& scenario, std::uint64_t trial_seed, std::
   sensing_ = std::make_unique<Sensing>(*world_, scenario_.kinect, scenario_.robot.kinect,
                                        trial_seed, lighting_);
   sunlit_patches_ = casting::sunlitFloorPatches(world_spec, lighting_);
-  navigator_ = std::make_unique<nav::Navigator>(scenario_.navigation);
+  startController(trial_seed);
 
   steps_per_frame_ = std::max(1L, std::lround(1.0 / (scenario_.kinect.rate_hz * physics.dt_s)));
   steps_per_sample_ = std::max(1L, std::lround(kTrajectoryPeriodS / physics.dt_s));
@@ -84,7 +95,41 @@ Trial::Trial(const spec::ScenarioSpec& scenario, std::uint64_t trial_seed, std::
   record_.trajectory.push_back({0.0, last_pose_.x_m, last_pose_.y_m, last_pose_.yaw_rad});
 }
 
+namespace {
+
+// The controller of a trial that is only looked at, never stepped.
+class SendsNothing final : public nav::Controller {
+ public:
+  void reset(const nav::ControllerInfo&) override {}
+  std::optional<nav::VelocityCommand> command(const nav::ControllerFrame&) override {
+    return std::nullopt;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Trial> Trial::setUpOnly(const spec::ScenarioSpec& scenario,
+                                        std::uint64_t trial_seed, std::string condition,
+                                        int index) {
+  return std::make_unique<Trial>(scenario, trial_seed, std::make_unique<SendsNothing>(),
+                                 std::move(condition), index);
+}
+
 Trial::~Trial() = default;
+
+void Trial::startController(std::uint64_t trial_seed) {
+  paper_ = dynamic_cast<const nav::PaperController*>(controller_.get());
+  nav::ControllerInfo& info = controller_info_;
+  info.intrinsics = sensing_->kinect.intrinsics();
+  info.nominal_mount = scenario_.robot.kinect;
+  info.frame_rate_hz = scenario_.kinect.rate_hz;
+  info.corridor_width_m = scenario_.navigation.follow_wall.corridor_width_m;
+  info.follow_side = scenario_.navigation.follow_wall.side;
+  info.max_linear_mps = scenario_.robot.limits.max_speed_mps;
+  info.max_angular_radps = scenario_.robot.limits.max_turn_rate_radps;
+  info.seed = trial_seed;
+  controller_->reset(info);
+}
 
 double Trial::time() const { return world_->time(); }
 
@@ -119,10 +164,17 @@ void Trial::senseAndDecide() {
   nav::Pose2 odometry = robot_->odometry().pose();
   if (faults_.odometry) faults_.odometry(odometry, time());
   last_odometry_ = odometry;
-  const nav::NavigatorOutput& out = delivered
-                                        ? navigator_->step(frame_, scenario_.robot.kinect, odometry)
-                                        : navigator_->withoutFrame(time());
-  if (out.command_sent) robot_->command(out.command);
+  std::optional<nav::VelocityCommand> command;
+  if (!askController({delivered ? &frame_ : nullptr, odometry, time()}, command)) return;
+  if (command) robot_->command(*command);
+  if (paper_ == nullptr) {
+    other_output_.command = command.value_or(other_output_.command);
+    other_output_.command_sent = command.has_value();
+    other_output_.status = delivered ? nav::NavStatus::kDriving : nav::NavStatus::kNoFrame;
+    other_output_.stamp_s = time();
+    other_output_.frame_delivered = delivered;
+  }
+  const nav::NavigatorOutput& out = navigation();
   if (sunReachesRobot(sunlit_patches_, robot_->groundTruthPose(), scenario_.robot.footprint)) {
     ++sunlit_slots_;
   }
@@ -138,6 +190,34 @@ void Trial::senseAndDecide() {
   if (frame_observer_) frame_observer_(*this);
 }
 
+bool Trial::askController(const nav::ControllerFrame& input,
+                          std::optional<nav::VelocityCommand>& command) {
+  std::string error;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    command = controller_->command(input);
+  } catch (const std::exception& e) {
+    error = firstLine(e.what());
+    if (error.empty()) error = "the controller threw an exception without a message";
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double budget_s = scenario_.controller.budget_s;
+  if (error.empty() && command &&
+      !(std::isfinite(command->linear_mps) && std::isfinite(command->angular_radps))) {
+    error = "the command is not finite: v = " + std::to_string(command->linear_mps) +
+            " m/s, w = " + std::to_string(command->angular_radps) + " rad/s";
+  }
+  if (error.empty() && budget_s > 0.0 && seconds > budget_s) {
+    error = "a command took " + std::to_string(seconds) + " s, over its budget of " +
+            std::to_string(budget_s) + " s";
+  }
+  if (error.empty()) return true;
+  record_.controller_error = error;
+  finish(TrialOutcome::kControllerError);
+  return false;
+}
+
 void Trial::countStalledSlot() {
   ++record_.frames_stalled;
   if (stalled_run_ == 0) ++record_.stalls;
@@ -150,6 +230,8 @@ void Trial::countDeliveredFrame(const nav::NavigatorOutput& out) {
   stalled_run_ = 0;
   ++record_.frames;
   dropout_sum_ += sensing_->kinect.lastStats().dropoutFraction();
+  // What perception made of the frame is known only of the paper's stack.
+  if (paper_ == nullptr) return;
   switch (out.perception_status) {
     case nav::PerceptionStatus::kNoFloor:
     case nav::PerceptionStatus::kEmptyFrame:
@@ -170,7 +252,8 @@ void Trial::recordEvidence(const nav::NavigatorOutput& out) {
   const nav::Pose2 pose = robot_->groundTruthPose();
   const nav::SkirtingLine& followed =
       scenario_.navigation.follow_wall.side == nav::WallSide::kRight ? out.right : out.left;
-  const nav::OccupancyGrid& grid = navigator_->perception().result().obstacle_grid;
+  const nav::OccupancyGrid& grid =
+      paper_ != nullptr ? paper_->navigator().perception().result().obstacle_grid : no_grid_;
   FrameEvidence e;
   e.t_s = time();
   e.delivered = out.frame_delivered;
@@ -179,6 +262,7 @@ void Trial::recordEvidence(const nav::NavigatorOutput& out) {
   e.followed_line_found = followed.found;
   e.followed_line_error_m = skirtingLineError(followed, pose, followed_skirting_);
   e.heading_rad = pose.yaw_rad;
+  e.stack_seen = paper_ != nullptr;
   updateFootprints();
   // One cell of margin: a cell's centre lies up to half its diagonal from the point that marked
   // it, and the Kinect's noise adds a centimetre or two. A slot without a frame saw nothing.
@@ -308,7 +392,10 @@ void Trial::judge() {
 bool Trial::step() {
   if (finished_) return false;
   // 1. Sense and decide, at the Kinect's rate.
-  if (steps_ % steps_per_frame_ == 0) senseAndDecide();
+  if (steps_ % steps_per_frame_ == 0) {
+    senseAndDecide();
+    if (finished_) return false;  // the controller failed
+  }
   // 2. Act: the firmware's profile drives the wheel motors through one physics step.
   robot_->beforePhysicsStep();
   world_->step();

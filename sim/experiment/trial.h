@@ -4,12 +4,15 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "nav/controller.h"
 #include "nav/depth_frame.h"
 #include "nav/navigator.h"
+#include "nav/paper_controller.h"
 #include "sensors/kinect_frame_stats.h"
 #include "sim/experiment/failure_cause.h"
 #include "sim/experiment/frame_evidence.h"
@@ -34,13 +37,23 @@ struct TrialFaults {
 /// One closed-loop traversal: the Bullet world, the Pioneer, the simulated Kinect and the
 /// navigation stack, stepped at the physics rate with a frame at the Kinect's rate, until the
 /// robot's body crosses the exit line or the trial fails (collision, timeout, stuck, tipped,
-/// numerical error). Everything random is drawn from the trial seed.
+/// numerical error, a controller's error). Everything random is drawn from the trial seed.
 class Trial {
  public:
   /// Sets up the trial with the randomised start, boxes and sun that drawTrial(scenario,
-  /// trial_seed) gives; the Kinect's noise comes from the same seed, frame by frame.
+  /// trial_seed) gives; the Kinect's noise comes from the same seed, frame by frame. The robot
+  /// is driven by the paper's stack with the scenario's navigation parameters (a scenario that
+  /// names another controller is refused with ControllerSetupError: use the other constructor).
   Trial(const spec::ScenarioSpec& scenario, std::uint64_t trial_seed, std::string condition = "",
         int index = 0);
+  /// Same, driven by `controller` (reset here with what the robot is told; not null).
+  Trial(const spec::ScenarioSpec& scenario, std::uint64_t trial_seed,
+        std::unique_ptr<nav::Controller> controller, std::string condition = "", int index = 0);
+  /// A trial only set up, to see what it drew (its world, start, boxes and sun) without running
+  /// it, whichever controller its scenario names: its controller never commands anything.
+  [[nodiscard]] static std::unique_ptr<Trial> setUpOnly(const spec::ScenarioSpec& scenario,
+                                                        std::uint64_t trial_seed,
+                                                        std::string condition = "", int index = 0);
   ~Trial();
   Trial(const Trial&) = delete;
   Trial& operator=(const Trial&) = delete;
@@ -78,11 +91,19 @@ class Trial {
   /// The world as this trial randomised it.
   [[nodiscard]] const physics::World& world() const { return *world_; }
   [[nodiscard]] const physics::Pioneer& robot() const { return *robot_; }
-  /// The navigator's output for the last frame.
-  [[nodiscard]] const nav::NavigatorOutput& navigation() const { return navigator_->output(); }
-  /// The navigation stack, for its parameters and its perception's last result (grids, lines,
-  /// points) beside navigation().
-  [[nodiscard]] const nav::Navigator& navigator() const { return *navigator_; }
+  /// The last frame slot's command and status. For the paper's stack its whole output; for
+  /// another controller only command, command_sent, stamp, frame_delivered and status (driving,
+  /// or no_frame in a slot without a frame) hold.
+  [[nodiscard]] const nav::NavigatorOutput& navigation() const {
+    return paper_ != nullptr ? paper_->navigator().output() : other_output_;
+  }
+  /// The paper's navigation stack, for its parameters and its perception's last result (grids,
+  /// lines, points) beside navigation(); null when another controller drives.
+  [[nodiscard]] const nav::Navigator* navigator() const {
+    return paper_ != nullptr ? &paper_->navigator() : nullptr;
+  }
+  /// What the controller was told at the start.
+  [[nodiscard]] const nav::ControllerInfo& controllerInfo() const { return controller_info_; }
   /// The scenario as this trial runs it.
   [[nodiscard]] const spec::ScenarioSpec& scenario() const { return scenario_; }
   /// The wheel-odometry pose of the last frame slot (what the navigator received with a frame).
@@ -100,7 +121,10 @@ class Trial {
   [[nodiscard]] const std::vector<FrameEvidence>& recentFrames() const { return evidence_; }
 
  private:
+  void startController(std::uint64_t trial_seed);
   void senseAndDecide();
+  [[nodiscard]] bool askController(const nav::ControllerFrame& input,
+                                   std::optional<nav::VelocityCommand>& command);
   void countDeliveredFrame(const nav::NavigatorOutput& out);
   void countStalledSlot();
   void recordEvidence(const nav::NavigatorOutput& out);
@@ -115,7 +139,11 @@ class Trial {
   std::unique_ptr<physics::Pioneer> robot_;
   struct Sensing;
   std::unique_ptr<Sensing> sensing_;
-  std::unique_ptr<nav::Navigator> navigator_;
+  std::unique_ptr<nav::Controller> controller_;
+  const nav::PaperController* paper_ = nullptr;  // controller_, when it is the paper's stack
+  nav::ControllerInfo controller_info_;
+  nav::NavigatorOutput other_output_;  // navigation() for another controller
+  nav::OccupancyGrid no_grid_;         // the grid another controller's evidence reads: empty
   nav::DepthFrame frame_;
   TrialRecord record_;
   long steps_ = 0;

@@ -20,6 +20,8 @@ std::string_view name(TrialOutcome outcome) {
       return "tipped";
     case TrialOutcome::kNumericalError:
       return "numerical_error";
+    case TrialOutcome::kControllerError:
+      return "controller_error";
   }
   // Only a value cast from outside the enumerators gets here; name it rather than crash.
   return "invalid";

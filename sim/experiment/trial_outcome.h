@@ -19,16 +19,19 @@ enum class TrialOutcome {
   kStuck,           ///< "stuck": no progress along the corridor for stuck_time_s
   kTipped,          ///< "tipped": the chassis' up axis leaned past the scenario's limit
   kNumericalError,  ///< "numerical_error": a non-finite pose or odometry
+  /// "controller_error": the controller threw, returned a non-finite command or took longer
+  /// than its budget (the record's controller_error says which)
+  kControllerError,
 };
 
 /// Every outcome, in the order of declaration (for tests and for error messages naming them).
-inline constexpr std::array<TrialOutcome, 7> kTrialOutcomes = {
-    TrialOutcome::kRunning,       TrialOutcome::kSuccess, TrialOutcome::kCollision,
-    TrialOutcome::kTimeout,       TrialOutcome::kStuck,   TrialOutcome::kTipped,
-    TrialOutcome::kNumericalError};
+inline constexpr std::array<TrialOutcome, 8> kTrialOutcomes = {
+    TrialOutcome::kRunning,        TrialOutcome::kSuccess, TrialOutcome::kCollision,
+    TrialOutcome::kTimeout,        TrialOutcome::kStuck,   TrialOutcome::kTipped,
+    TrialOutcome::kNumericalError, TrialOutcome::kControllerError};
 
 /// The outcome's name: "running", "success", "collision", "timeout", "stuck", "tipped",
-/// "numerical_error".
+/// "numerical_error", "controller_error".
 [[nodiscard]] std::string_view name(TrialOutcome outcome);
 
 /// The outcome whose name() is `text` exactly (case and all), or std::nullopt for any other text.

@@ -27,6 +27,9 @@ struct TrialRecord {
   /// How the trial ended (kRunning until it has).
   TrialOutcome outcome = TrialOutcome::kRunning;
   std::string collision_body;  ///< for a collision: the body touched
+  /// For controller_error: the first line of what went wrong (the controller's exception, the
+  /// non-finite command, the budget exceeded); empty otherwise.
+  std::string controller_error;
   /// Why it failed (failureCause, from the trial's last frames); kNone for a success.
   FailureCause cause = FailureCause::kNone;
   double time_s = 0.0;  ///< when the trial ended

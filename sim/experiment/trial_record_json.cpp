@@ -39,6 +39,9 @@ constexpr const char* kKeys[] = {"condition",
                                  "sun_exposure",
                                  "trajectory"};
 
+// Written after collision_body, and only when not empty.
+constexpr const char* kControllerErrorKey = "controller_error";
+
 // JSON has no NaN or infinity, and nlohmann would write null for both; a failed trial may well
 // carry one (a NaN pose ends it), so keep them distinguishable as strings.
 Json number(double v) {
@@ -109,6 +112,8 @@ std::string toJsonLine(const TrialRecord& r) {
   j["world"] = r.world;
   j["outcome"] = name(r.outcome);
   j["collision_body"] = r.collision_body;
+  // Only a failed controller has one: every other record keeps the bytes it always had.
+  if (!r.controller_error.empty()) j["controller_error"] = r.controller_error;
   j["cause"] = name(r.cause);
   j["time_s"] = number(r.time_s);
   j["path_length_m"] = number(r.path_length_m);
@@ -147,7 +152,7 @@ TrialRecord trialRecordFromJson(const std::string& line) {
   }
   if (!j.is_object()) throw std::runtime_error("expected a JSON object, got " + j.dump());
   for (const auto& [key, value] : j.items()) {
-    bool known = false;
+    bool known = key == kControllerErrorKey;
     for (const char* k : kKeys) known = known || key == k;
     if (!known) throw std::runtime_error("unknown key \"" + key + "\"");
   }
@@ -166,6 +171,9 @@ TrialRecord trialRecordFromJson(const std::string& line) {
   r.world = toString(j.at("world"), "world");
   r.outcome = toOutcome(j.at("outcome"));
   r.collision_body = toString(j.at("collision_body"), "collision_body");
+  if (j.contains(kControllerErrorKey)) {
+    r.controller_error = toString(j.at(kControllerErrorKey), kControllerErrorKey);
+  }
   r.cause = toCause(j.at("cause"));
   r.time_s = toDouble(j.at("time_s"), "time_s");
   r.path_length_m = toDouble(j.at("path_length_m"), "path_length_m");

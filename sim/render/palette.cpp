@@ -33,6 +33,7 @@ Rgb outcomeColour(experiment::TrialOutcome outcome) {
     case experiment::TrialOutcome::kRunning:
     case experiment::TrialOutcome::kTipped:
     case experiment::TrialOutcome::kNumericalError:
+    case experiment::TrialOutcome::kControllerError:
       return palette::kOtherFailure;
   }
   return palette::kOtherFailure;

@@ -28,7 +28,7 @@ inline constexpr Rgb kTextBackground{20, 22, 28};  ///< behind labels
 inline constexpr Rgb kSuccess{30, 150, 60};        ///< trajectory of a successful trial
 inline constexpr Rgb kCollision{220, 30, 30};      ///< trajectory ending in a collision
 inline constexpr Rgb kTimeout{235, 130, 20};       ///< timeout or stuck
-inline constexpr Rgb kOtherFailure{20, 20, 20};    ///< tipped, numerical_error (or still running)
+inline constexpr Rgb kOtherFailure{20, 20, 20};    ///< tipped, numerical_error, controller_error
 inline constexpr Rgb kFailureMark{255, 255, 255};  ///< cross at a failure point (outlined)
 }  // namespace palette
 

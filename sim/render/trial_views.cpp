@@ -55,12 +55,17 @@ RgbImage trialChaseView(GlCanvas& canvas, const experiment::Trial& trial,
   return renderChaseView(canvas, sceneOfTrial(trial), trial.record().trajectory, options);
 }
 
+const nav::Navigator& navigatorOrNone(const experiment::Trial& trial) {
+  static const nav::Navigator kNeverStepped;
+  return trial.navigator() != nullptr ? *trial.navigator() : kNeverStepped;
+}
+
 RgbImage trialFramePanel(GlCanvas& canvas, const experiment::Trial& trial,
                          FramePanelOptions options) {
   if (options.title.empty()) {
     options.title = trialLabel(trial) + ", frame at " + fixed(trial.lastFrame().stamp_s, 2) + " s";
   }
-  const nav::Navigator& navigator = trial.navigator();
+  const nav::Navigator& navigator = navigatorOrNone(trial);
   return renderFramePanel(
       canvas,
       {trial.lastFrame(), navigator.perception().result(), trial.navigation(), navigator.params()},
@@ -79,10 +84,10 @@ RgbImage conditionTopView(GlCanvas& canvas, const spec::StudySpec& study,
   RgbImage image(options.width_px, options.height_px, palette::kBackground);
   for (int band = 0; band < bands; ++band) {
     // Constructing a trial draws its randomised start, boxes and sun without running it.
-    const experiment::Trial first(experiment::trialScenario(study, condition, band),
-                                  experiment::trialSeed(study.seed, condition.name, band),
-                                  condition.name, band);
-    Scene scene = sceneOfTrial(first);
+    const auto first = experiment::Trial::setUpOnly(
+        experiment::trialScenario(study, condition, band),
+        experiment::trialSeed(study.seed, condition.name, band), condition.name, band);
+    Scene scene = sceneOfTrial(*first);
     scene.robot.reset();
     std::vector<TrajectoryOverlay> overlays;
     experiment::TrialOutcomeCounts outcomes;  // listed by name, as the legend shows them
@@ -102,7 +107,7 @@ RgbImage conditionTopView(GlCanvas& canvas, const spec::StudySpec& study,
     TopViewOptions band_options = options;
     const int top = options.height_px * band / bands;
     band_options.height_px = options.height_px * (band + 1) / bands - top;
-    if (!band_options.footprint) band_options.footprint = first.robot().spec().footprint;
+    if (!band_options.footprint) band_options.footprint = first->robot().spec().footprint;
     if (options.title.empty()) {
       band_options.title = study.name + ": " + condition.name + ", " + std::to_string(trials) +
                            (trials == 1 ? " trial in " : " trials in ") + scene.world.name;

@@ -23,7 +23,12 @@ namespace corridor::sim::render {
 [[nodiscard]] RgbImage trialChaseView(GlCanvas& canvas, const experiment::Trial& trial,
                                       ChaseViewOptions options = {});
 
-/// The Fig. 8-like panel of the trial's last frame. `options.title` empty: world, seed, time.
+/// The trial's paper stack, or for another controller a stack that never saw a frame (empty
+/// maps, no lines): what a panel or a frame's record shows of a controller that has none.
+[[nodiscard]] const nav::Navigator& navigatorOrNone(const experiment::Trial& trial);
+
+/// The Fig. 8-like panel of the trial's last frame (for a controller other than the paper's,
+/// its depth with empty maps). `options.title` empty: world, seed, time.
 [[nodiscard]] RgbImage trialFramePanel(GlCanvas& canvas, const experiment::Trial& trial,
                                        FramePanelOptions options = {});
 

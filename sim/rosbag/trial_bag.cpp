@@ -141,7 +141,10 @@ void TrialBagRecorder::addFrame(const experiment::Trial& trial) {
   }
   r.writeOdometry(trial, t);
   r.writer.writePose(r.topics.ground_truth, t, kMapFrame, bagPose(trial.robot().baseTransform()));
-  writeNavigatorMessages(r.writer, r.topics.navigator, t, trial.navigator());
+  // Another controller than the paper's has no perception or ND to publish.
+  if (trial.navigator() != nullptr) {
+    writeNavigatorMessages(r.writer, r.topics.navigator, t, *trial.navigator());
+  }
   ++r.frames;
 }
 

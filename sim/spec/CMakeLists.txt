@@ -2,6 +2,7 @@
 # Built without Bullet, Embree or the simulation, so that the loaders' fuzz target (tests/fuzz)
 # links it alone; yaml-cpp stays private.
 add_library(corridor_spec
+  controller_spec_loader.cpp
   lighting_spec_loader.cpp
   robot_spec_loader.cpp
   scenario_spec_loader.cpp

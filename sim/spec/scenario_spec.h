@@ -8,6 +8,7 @@
 #include "nav/pose2.h"
 #include "sensors/kinect.h"
 #include "sensors/lighting.h"
+#include "sim/spec/controller_spec.h"
 #include "sim/spec/robot_spec.h"
 #include "sim/spec/world_spec.h"
 
@@ -58,6 +59,8 @@ struct ScenarioSpec {
   /// from north, kept so that the scenario can be moved to another world; else empty.
   std::optional<double> sun_compass_azimuth_rad;
   nav::NavigatorParams navigation;
+  /// What drives the robot: the paper's stack (set by `navigation`) unless the file names another.
+  ControllerSpec controller;
   nav::Pose2 start;
   SuccessRule success;
   std::uint64_t seed = 1;

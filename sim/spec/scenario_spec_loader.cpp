@@ -321,6 +321,7 @@ ScenarioSpec readScenario(const NodeRef& root) {
                    {"stuck_progress_m", &R::stuck_progress_m, kNonNegative},
                    {"tipped_uprightness", &R::tipped_uprightness, {-1.0, 1.0}}});
   }
+  if (auto controller = map.optional("controller")) spec::readController(*controller, s.controller);
   if (auto seed = map.optional("seed")) s.seed = seed->asSeed();
   if (auto randomise = map.optional("randomise")) readRandomisation(*randomise, s.randomise);
   map.rejectUnknownKeys();

@@ -29,6 +29,10 @@ void readNavigationOverrides(const yaml::NodeRef& node, ScenarioSpec& scenario);
 /// checks the result.
 void readKinectOverrides(const yaml::NodeRef& node, sensors::KinectParams& kinect);
 
+/// Reads a `controller` value (`paper`, `{python: FILE.py, class: NAME, params, budget_s}` or
+/// `{cpp: NAME, params, budget_s}`), remembering where it was written.
+void readController(const yaml::NodeRef& node, ControllerSpec& controller);
+
 /// Reads `[min, max]` in degrees (min <= max, each within `bounds_deg`) as radians.
 UniformRange readDegreeRange(const yaml::NodeRef& node, yaml::Bounds bounds_deg);
 

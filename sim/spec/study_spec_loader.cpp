@@ -60,6 +60,9 @@ StudyCondition readCondition(const NodeRef& node, const ScenarioSpec& base) {
     spec::readNavigationOverrides(*navigation, c.scenario);
   }
   if (auto kinect = map.optional("kinect")) spec::readKinectOverrides(*kinect, c.scenario.kinect);
+  if (auto controller = map.optional("controller")) {
+    spec::readController(*controller, c.scenario.controller);
+  }
   if (auto sweep = map.optional("sweep_value")) c.sweep_value = sweep->asNumber();
   if (auto point = map.optional("map")) {
     MapReader m(*point);

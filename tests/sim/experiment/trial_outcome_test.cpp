@@ -22,7 +22,8 @@ TEST(TrialOutcome, NamesAreTheTextTheRecordsHaveAlwaysHeld) {
       {TrialOutcome::kTimeout, "timeout"},
       {TrialOutcome::kStuck, "stuck"},
       {TrialOutcome::kTipped, "tipped"},
-      {TrialOutcome::kNumericalError, "numerical_error"}};
+      {TrialOutcome::kNumericalError, "numerical_error"},
+      {TrialOutcome::kControllerError, "controller_error"}};
   ASSERT_EQ(expected.size(), experiment::kTrialOutcomes.size());
   for (const auto& [outcome, text] : expected) EXPECT_EQ(experiment::name(outcome), text);
 }

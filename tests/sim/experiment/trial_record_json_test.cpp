@@ -236,7 +236,8 @@ TEST(TrialRecordJson, AnUnknownOutcomeIsRefusedNamingTheKnownOnes) {
     });
     EXPECT_NE(error.find("outcome: unknown outcome \"" + std::string(outcome) +
                          "\" (known: running, "
-                         "success, collision, timeout, stuck, tipped, numerical_error)"),
+                         "success, collision, timeout, stuck, tipped, numerical_error, "
+                         "controller_error)"),
               std::string::npos)
         << error;
   }

@@ -77,7 +77,7 @@ std::vector<int> readGrey16(const std::string& path, int& width, int& height) {
 }
 
 TEST_F(FrameExport, PanelHasTheAskedSizeAndShowsTheSkirtingPointsInRed) {
-  const nav::PerceptionResult& perception = trial_->navigator().perception().result();
+  const nav::PerceptionResult& perception = trial_->navigator()->perception().result();
   ASSERT_TRUE(perception.left.found || perception.right.found)
       << "the scenario's first half second should see a wall";
   GlCanvas canvas;
@@ -93,7 +93,7 @@ TEST_F(FrameExport, PanelHasTheAskedSizeAndShowsTheSkirtingPointsInRed) {
 TEST_F(FrameExport, PanelRejectsAFrameWhoseSizeDoesNotMatch) {
   nav::DepthFrame broken = trial_->lastFrame();
   broken.depth_m.pop_back();
-  const nav::Navigator& navigator = trial_->navigator();
+  const nav::Navigator& navigator = *trial_->navigator();
   GlCanvas canvas;
   EXPECT_THROW(
       (void)renderFramePanel(
@@ -131,7 +131,7 @@ TEST_F(FrameExport, DepthPngReadsBackAsTheFramesMillimetres) {
 
 TEST_F(FrameExport, NavJsonParsesAndMatchesTheNavigatorsRecord) {
   const nav::NavigatorOutput& out = trial_->navigation();
-  const nav::PerceptionResult& perception = trial_->navigator().perception().result();
+  const nav::PerceptionResult& perception = trial_->navigator()->perception().result();
   const nlohmann::json j = nlohmann::json::parse(io::navigatorRecordJson(out, perception));
   EXPECT_DOUBLE_EQ(j.at("stamp_s").get<double>(), out.stamp_s);
   EXPECT_EQ(j.at("status").get<std::string>(), std::string(nav::name(out.status)));
@@ -174,8 +174,8 @@ TEST_F(FrameExport, NavJsonParsesAndMatchesTheNavigatorsRecord) {
 TEST_F(FrameExport, PanelDrawsTheBordersOfNdsRegions) {
   // The trial's frame with ND's regions replaced by one of 20 sectors ahead-left, then by none.
   nav::NavigatorOutput out = trial_->navigation();
-  const nav::NavigatorParams& params = trial_->navigator().params();
-  const nav::PerceptionResult& perception = trial_->navigator().perception().result();
+  const nav::NavigatorParams& params = trial_->navigator()->params();
+  const nav::PerceptionResult& perception = trial_->navigator()->perception().result();
   GlCanvas canvas;
   const auto bordersDrawn = [&](const std::vector<nav::NdRegion>& regions) {
     out.nd.regions = regions;

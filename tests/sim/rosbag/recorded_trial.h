@@ -67,7 +67,7 @@ inline RecordedTrial& recordTrial(RecordedTrial& r, const std::string& name,
     r.frames.push_back({t.lastFrame().stamp_s, t.lastFrame(), t.lastOdometry(),
                         t.robot().baseTransform(), out.command, std::string(nav::name(out.status)),
                         std::string(out.situationName())});
-    r.last_grid = t.navigator().perception().result().obstacle_grid;
+    r.last_grid = t.navigator()->perception().result().obstacle_grid;
   });
   trial.run();
   recorder.finish();
