@@ -52,6 +52,7 @@ corridor_test(sim_tests
     sim/experiment/study_folder_test.cpp
     sim/experiment/study_merge_test.cpp
     sim/experiment/study_report_test.cpp
+    sim/experiment/controller_test.cpp
     sim/experiment/trial_cause_test.cpp
     sim/experiment/trial_draws_test.cpp
     sim/experiment/trial_faults_test.cpp

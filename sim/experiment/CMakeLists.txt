@@ -8,6 +8,7 @@ add_library(corridor_experiment
   frame_evidence.cpp
   proportion_statistics.cpp
   study.cpp
+  study_processes.cpp
   study_merge.cpp
   study_folder.cpp
   failed_stops.cpp

@@ -40,14 +40,18 @@ spec::ScenarioSpec trialScenario(const spec::StudySpec& study,
   return scenario;
 }
 
+namespace {
+
+// Runs `jobs` on options.threads threads of this process (see runJobsInProcesses).
+void runJobsInThreads(const spec::StudySpec& study, const std::vector<StudyJob>& jobs,
+                      const StudyRunOptions& options, std::vector<TrialRecord>& records,
+                      std::vector<char>& ran);
+
+}  // namespace
+
 std::vector<TrialRecord> runStudy(const spec::StudySpec& study, const StudyRunOptions& options) {
   // Every trial and its seed is fixed here, on the calling thread, before any runs.
-  struct Job {
-    const spec::StudyCondition* condition;
-    int index;
-    std::uint64_t seed;
-  };
-  std::vector<Job> jobs;
+  std::vector<StudyJob> jobs;
   for (const auto& condition : study.conditions) {
     for (int i = 0; i < study.trials; ++i) {
       if (!shardOwns(i, options.shard, options.shards)) continue;
@@ -57,6 +61,24 @@ std::vector<TrialRecord> runStudy(const spec::StudySpec& study, const StudyRunOp
   }
   std::vector<TrialRecord> records(jobs.size());
   std::vector<char> ran(jobs.size(), 0);
+  if (options.processes) {
+    runJobsInProcesses(study, jobs, options, records, ran);
+  } else {
+    runJobsInThreads(study, jobs, options, records, ran);
+  }
+  std::vector<TrialRecord> finished;  // jobs were listed in canonical order
+  finished.reserve(records.size());
+  for (std::size_t j = 0; j < records.size(); ++j) {
+    if (ran[j] != 0) finished.push_back(std::move(records[j]));
+  }
+  return finished;
+}
+
+namespace {
+
+void runJobsInThreads(const spec::StudySpec& study, const std::vector<StudyJob>& jobs,
+                      const StudyRunOptions& options, std::vector<TrialRecord>& records,
+                      std::vector<char>& ran) {
   std::atomic<std::size_t> next{0};
   std::mutex progress_mutex;
   // The first exception of any worker (a trial's or the progress callback's, such as a journal
@@ -66,9 +88,7 @@ std::vector<TrialRecord> runStudy(const spec::StudySpec& study, const StudyRunOp
   auto stopped = [&] { return failed.load() || (options.stop != nullptr && options.stop->load()); };
   auto runJob = [&](std::size_t j) {
     const auto start = std::chrono::steady_clock::now();
-    Trial trial(trialScenario(study, *jobs[j].condition, jobs[j].index), jobs[j].seed,
-                jobs[j].condition->name, jobs[j].index);
-    records[j] = trial.run();
+    records[j] = runStudyJob(study, jobs[j], options);
     ran[j] = 1;
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -97,13 +117,9 @@ std::vector<TrialRecord> runStudy(const spec::StudySpec& study, const StudyRunOp
   worker();
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
-  std::vector<TrialRecord> finished;  // jobs were listed in canonical order
-  finished.reserve(records.size());
-  for (std::size_t j = 0; j < records.size(); ++j) {
-    if (ran[j] != 0) finished.push_back(std::move(records[j]));
-  }
-  return finished;
 }
+
+}  // namespace
 
 std::vector<TrialRecord> runStudy(const spec::StudySpec& study, int threads, int shard, int shards,
                                   const std::function<void(const TrialRecord&, double)>& progress) {

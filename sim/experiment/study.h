@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/experiment/controller_catalogue.h"
+#include "sim/experiment/study_processes.h"
 #include "sim/experiment/study_report.h"
 #include "sim/experiment/trial_record.h"
 #include "sim/spec/scenario_spec.h"
@@ -24,9 +26,10 @@ std::uint64_t trialSeed(std::uint64_t study_seed, const std::string& condition, 
 spec::ScenarioSpec trialScenario(const spec::StudySpec& study,
                                  const spec::StudyCondition& condition, int index);
 
-/// How runStudy runs: threads, the shard, trials to leave out (already done, when resuming), a
-/// stop flag (set from a signal handler) and a progress callback.
+/// How runStudy runs: threads (or processes), the shard, trials to leave out (already done, when
+/// resuming), a stop flag (set from a signal handler), a progress callback and the controllers.
 struct StudyRunOptions {
+  /// Trials run at once: threads of this process, or worker processes with `processes`.
   int threads = 1;
   int shard = 0;
   int shards = 1;
@@ -36,6 +39,14 @@ struct StudyRunOptions {
   const std::atomic<bool>* stop = nullptr;
   /// Called after each trial, one call at a time, with the record and the trial's wall time.
   std::function<void(const TrialRecord&, double)> progress;
+  /// Makes each trial's controller (null: the paper's stack, refusing any other). Its factories
+  /// are called from the threads that run the trials.
+  const ControllerCatalogue* controllers = nullptr;
+  /// Run the trials in `threads` forked worker processes rather than threads: for controllers
+  /// that hold a process-wide lock (Python's). The records are the same bytes either way.
+  bool processes = false;
+  /// What to do around each fork when `processes` (see ForkHooks).
+  ForkHooks fork_hooks;
 };
 
 /// Runs the study's trials that `options` selects and returns the records of those that ran to

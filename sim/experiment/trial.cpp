@@ -165,7 +165,14 @@ void Trial::senseAndDecide() {
   if (faults_.odometry) faults_.odometry(odometry, time());
   last_odometry_ = odometry;
   std::optional<nav::VelocityCommand> command;
-  if (!askController({delivered ? &frame_ : nullptr, odometry, time()}, command)) return;
+  const std::string error =
+      askController({delivered ? &frame_ : nullptr, odometry, time()}, command);
+  if (!error.empty()) {
+    if (delivered) countDeliveredFrame(navigation());  // the frame it failed on came
+    record_.controller_error = error;
+    finish(TrialOutcome::kControllerError);
+    return;
+  }
   if (command) robot_->command(*command);
   if (paper_ == nullptr) {
     other_output_.command = command.value_or(other_output_.command);
@@ -190,8 +197,8 @@ void Trial::senseAndDecide() {
   if (frame_observer_) frame_observer_(*this);
 }
 
-bool Trial::askController(const nav::ControllerFrame& input,
-                          std::optional<nav::VelocityCommand>& command) {
+std::string Trial::askController(const nav::ControllerFrame& input,
+                                 std::optional<nav::VelocityCommand>& command) {
   std::string error;
   const auto start = std::chrono::steady_clock::now();
   try {
@@ -212,10 +219,7 @@ bool Trial::askController(const nav::ControllerFrame& input,
     error = "a command took " + std::to_string(seconds) + " s, over its budget of " +
             std::to_string(budget_s) + " s";
   }
-  if (error.empty()) return true;
-  record_.controller_error = error;
-  finish(TrialOutcome::kControllerError);
-  return false;
+  return error;
 }
 
 void Trial::countStalledSlot() {

@@ -123,8 +123,9 @@ class Trial {
  private:
   void startController(std::uint64_t trial_seed);
   void senseAndDecide();
-  [[nodiscard]] bool askController(const nav::ControllerFrame& input,
-                                   std::optional<nav::VelocityCommand>& command);
+  // The controller's command for this slot; the error's first line when it failed, else "".
+  [[nodiscard]] std::string askController(const nav::ControllerFrame& input,
+                                          std::optional<nav::VelocityCommand>& command);
   void countDeliveredFrame(const nav::NavigatorOutput& out);
   void countStalledSlot();
   void recordEvidence(const nav::NavigatorOutput& out);
