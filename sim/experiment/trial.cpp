@@ -9,6 +9,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "nav/paper_controller.h"
 #include "sensors/kinect.h"
 #include "sim/casting/kinect_environment.h"
 #include "sim/casting/raster_ray_caster.h"
@@ -118,7 +119,8 @@ std::unique_ptr<Trial> Trial::setUpOnly(const spec::ScenarioSpec& scenario,
 Trial::~Trial() = default;
 
 void Trial::startController(std::uint64_t trial_seed) {
-  paper_ = dynamic_cast<const nav::PaperController*>(controller_.get());
+  const auto* paper = dynamic_cast<const nav::PaperController*>(controller_.get());
+  stack_ = paper != nullptr ? &paper->navigator() : nullptr;
   nav::ControllerInfo& info = controller_info_;
   info.intrinsics = sensing_->kinect.intrinsics();
   info.nominal_mount = scenario_.robot.kinect;
@@ -156,7 +158,7 @@ void Trial::setFaults(TrialFaults faults) {
   faults_ = std::move(faults);
 }
 
-void Trial::senseAndDecide() {
+nav::ControllerFrame Trial::senseSlot() {
   const std::uint64_t slot = frame_index_++;
   const bool delivered =
       sensing_->kinect.stream(sensing_->caster, robot_->baseTransform(), slot, time(), frame_);
@@ -164,9 +166,37 @@ void Trial::senseAndDecide() {
   nav::Pose2 odometry = robot_->odometry().pose();
   if (faults_.odometry) faults_.odometry(odometry, time());
   last_odometry_ = odometry;
+  slot_delivered_ = delivered;
+  return {delivered ? &frame_ : nullptr, odometry, time()};
+}
+
+void Trial::senseAndDecide() {
+  const nav::ControllerFrame input = senseSlot();
   std::optional<nav::VelocityCommand> command;
-  const std::string error =
-      askController({delivered ? &frame_ : nullptr, odometry, time()}, command);
+  const std::string error = askController(input, command);
+  decideSlot(command, error);
+}
+
+std::optional<nav::ControllerFrame> Trial::awaitCommand() {
+  if (awaiting_) throw std::logic_error("Trial::awaitCommand: the last slot has no answer yet");
+  while (!finished_ && steps_ % steps_per_frame_ != 0) advancePhysics();
+  if (finished_) return std::nullopt;
+  awaiting_ = true;
+  return senseSlot();
+}
+
+void Trial::answer(std::optional<nav::VelocityCommand> command,
+                   const nav::Navigator* decided_by) {
+  if (!awaiting_) throw std::logic_error("Trial::answer: no slot awaits a command");
+  awaiting_ = false;
+  stack_ = decided_by;
+  decideSlot(command, command ? commandProblem(*command) : "");
+  if (!finished_) advancePhysics();
+}
+
+void Trial::decideSlot(const std::optional<nav::VelocityCommand>& command,
+                       const std::string& error) {
+  const bool delivered = slot_delivered_;
   if (!error.empty()) {
     if (delivered) countDeliveredFrame(navigation());  // the frame it failed on came
     record_.controller_error = error;
@@ -174,7 +204,7 @@ void Trial::senseAndDecide() {
     return;
   }
   if (command) robot_->command(*command);
-  if (paper_ == nullptr) {
+  if (stack_ == nullptr) {
     other_output_.command = command.value_or(other_output_.command);
     other_output_.command_sent = command.has_value();
     other_output_.status = delivered ? nav::NavStatus::kDriving : nav::NavStatus::kNoFrame;
@@ -197,6 +227,12 @@ void Trial::senseAndDecide() {
   if (frame_observer_) frame_observer_(*this);
 }
 
+std::string Trial::commandProblem(const nav::VelocityCommand& command) {
+  if (std::isfinite(command.linear_mps) && std::isfinite(command.angular_radps)) return "";
+  return "the command is not finite: v = " + std::to_string(command.linear_mps) +
+         " m/s, w = " + std::to_string(command.angular_radps) + " rad/s";
+}
+
 std::string Trial::askController(const nav::ControllerFrame& input,
                                  std::optional<nav::VelocityCommand>& command) {
   std::string error;
@@ -210,11 +246,7 @@ std::string Trial::askController(const nav::ControllerFrame& input,
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double budget_s = scenario_.controller.budget_s;
-  if (error.empty() && command &&
-      !(std::isfinite(command->linear_mps) && std::isfinite(command->angular_radps))) {
-    error = "the command is not finite: v = " + std::to_string(command->linear_mps) +
-            " m/s, w = " + std::to_string(command->angular_radps) + " rad/s";
-  }
+  if (error.empty() && command) error = commandProblem(*command);
   if (error.empty() && budget_s > 0.0 && seconds > budget_s) {
     error = "a command took " + std::to_string(seconds) + " s, over its budget of " +
             std::to_string(budget_s) + " s";
@@ -235,7 +267,7 @@ void Trial::countDeliveredFrame(const nav::NavigatorOutput& out) {
   ++record_.frames;
   dropout_sum_ += sensing_->kinect.lastStats().dropoutFraction();
   // What perception made of the frame is known only of the paper's stack.
-  if (paper_ == nullptr) return;
+  if (stack_ == nullptr) return;
   switch (out.perception_status) {
     case nav::PerceptionStatus::kNoFloor:
     case nav::PerceptionStatus::kEmptyFrame:
@@ -257,7 +289,7 @@ void Trial::recordEvidence(const nav::NavigatorOutput& out) {
   const nav::SkirtingLine& followed =
       scenario_.navigation.follow_wall.side == nav::WallSide::kRight ? out.right : out.left;
   const nav::OccupancyGrid& grid =
-      paper_ != nullptr ? paper_->navigator().perception().result().obstacle_grid : no_grid_;
+      stack_ != nullptr ? stack_->perception().result().obstacle_grid : no_grid_;
   FrameEvidence e;
   e.t_s = time();
   e.delivered = out.frame_delivered;
@@ -266,7 +298,7 @@ void Trial::recordEvidence(const nav::NavigatorOutput& out) {
   e.followed_line_found = followed.found;
   e.followed_line_error_m = skirtingLineError(followed, pose, followed_skirting_);
   e.heading_rad = pose.yaw_rad;
-  e.stack_seen = paper_ != nullptr;
+  e.stack_seen = stack_ != nullptr;
   updateFootprints();
   // One cell of margin: a cell's centre lies up to half its diagonal from the point that marked
   // it, and the Kinect's noise adds a centimetre or two. A slot without a frame saw nothing.
@@ -395,11 +427,17 @@ void Trial::judge() {
 
 bool Trial::step() {
   if (finished_) return false;
+  if (awaiting_) throw std::logic_error("Trial::step: a slot awaits its answer()");
   // 1. Sense and decide, at the Kinect's rate.
   if (steps_ % steps_per_frame_ == 0) {
     senseAndDecide();
     if (finished_) return false;  // the controller failed
   }
+  advancePhysics();
+  return !finished_;
+}
+
+void Trial::advancePhysics() {
   // 2. Act: the firmware's profile drives the wheel motors through one physics step.
   robot_->beforePhysicsStep();
   world_->step();
@@ -415,7 +453,6 @@ bool Trial::step() {
     reference_error_sq_sum_ += error * error;
     ++reference_samples_;
   }
-  return !finished_;
 }
 
 const TrialRecord& Trial::run() {

@@ -12,7 +12,6 @@
 #include "nav/controller.h"
 #include "nav/depth_frame.h"
 #include "nav/navigator.h"
-#include "nav/paper_controller.h"
 #include "sensors/kinect_frame_stats.h"
 #include "sim/experiment/failure_cause.h"
 #include "sim/experiment/frame_evidence.h"
@@ -77,6 +76,19 @@ class Trial {
   /// Advances one physics step (sensing and deciding first when a frame is due); returns false
   /// once the trial has ended.
   bool step();
+  /// For a driver outside the loop (Python's environment, a learner): steps the physics to the
+  /// next frame slot, senses it and returns what a controller would be given there (its depth
+  /// valid until the next slot); std::nullopt once the trial has ended. answer() must follow
+  /// before the trial steps again; this trial's own controller is not asked.
+  std::optional<nav::ControllerFrame> awaitCommand();
+  /// The command for the slot awaitCommand() returned (std::nullopt: send none), then one
+  /// physics step. A non-finite command ends the trial as controller_error, as a controller's
+  /// would. `decided_by`: the paper's stack that chose it, if one did (its perception then
+  /// feeds the record's counts and the failure cause, as in a trial it drives itself). Throws
+  /// std::logic_error when no slot awaits one.
+  void answer(std::optional<nav::VelocityCommand> command,
+              const nav::Navigator* decided_by = nullptr);
+
   /// Steps until the end and returns the record.
   const TrialRecord& run();
   /// Steps until simulated time reaches `t_s` or the trial ends, whichever is first (for
@@ -95,12 +107,12 @@ class Trial {
   /// another controller only command, command_sent, stamp, frame_delivered and status (driving,
   /// or no_frame in a slot without a frame) hold.
   [[nodiscard]] const nav::NavigatorOutput& navigation() const {
-    return paper_ != nullptr ? paper_->navigator().output() : other_output_;
+    return stack_ != nullptr ? stack_->output() : other_output_;
   }
   /// The paper's navigation stack, for its parameters and its perception's last result (grids,
   /// lines, points) beside navigation(); null when another controller drives.
   [[nodiscard]] const nav::Navigator* navigator() const {
-    return paper_ != nullptr ? &paper_->navigator() : nullptr;
+    return stack_;
   }
   /// What the controller was told at the start.
   [[nodiscard]] const nav::ControllerInfo& controllerInfo() const { return controller_info_; }
@@ -122,7 +134,11 @@ class Trial {
 
  private:
   void startController(std::uint64_t trial_seed);
+  nav::ControllerFrame senseSlot();
   void senseAndDecide();
+  void decideSlot(const std::optional<nav::VelocityCommand>& command, const std::string& error);
+  void advancePhysics();
+  [[nodiscard]] static std::string commandProblem(const nav::VelocityCommand& command);
   // The controller's command for this slot; the error's first line when it failed, else "".
   [[nodiscard]] std::string askController(const nav::ControllerFrame& input,
                                           std::optional<nav::VelocityCommand>& command);
@@ -141,7 +157,8 @@ class Trial {
   struct Sensing;
   std::unique_ptr<Sensing> sensing_;
   std::unique_ptr<nav::Controller> controller_;
-  const nav::PaperController* paper_ = nullptr;  // controller_, when it is the paper's stack
+  // The paper's stack that decided the last slot: controller_'s, or one an outside driver named.
+  const nav::Navigator* stack_ = nullptr;
   nav::ControllerInfo controller_info_;
   nav::NavigatorOutput other_output_;  // navigation() for another controller
   nav::OccupancyGrid no_grid_;         // the grid another controller's evidence reads: empty
@@ -152,6 +169,8 @@ class Trial {
   long steps_per_sample_ = 24;
   std::uint64_t frame_index_ = 0;
   bool finished_ = false;
+  bool awaiting_ = false;        // awaitCommand() sensed a slot that answer() has not decided
+  bool slot_delivered_ = false;  // the Kinect delivered a frame in the slot last sensed
   double best_progress_x_m_ = 0.0;
   double last_progress_s_ = 0.0;
   double reference_y_m_ = 0.0;

@@ -81,6 +81,23 @@ TEST(Controller, ThePapersStackBehindTheSeamGivesTheRecordOfTheDefaultTrial) {
   ASSERT_NE(explicit_paper.navigator(), nullptr);
 }
 
+TEST(Controller, ADriverOutsideTheLoopGetsTheSameTrialSlotBySlot) {
+  const spec::ScenarioSpec s = shortScenario(3.0);
+  experiment::Trial inside(s, 5);
+  experiment::Trial outside(s, 5, std::make_unique<Scripted>(Scripted::Fault::kThrow, 1));
+  nav::PaperController paper(s.navigation);
+  paper.reset(outside.controllerInfo());
+  int slots = 0;
+  while (const auto input = outside.awaitCommand()) {
+    EXPECT_THROW(outside.step(), std::logic_error);  // a slot awaits its answer
+    outside.answer(paper.command(*input), &paper.navigator());
+    ++slots;
+  }
+  EXPECT_EQ(slots, 90);
+  EXPECT_EQ(experiment::toJsonLine(outside.record()), experiment::toJsonLine(inside.run()));
+  EXPECT_THROW(outside.answer(std::nullopt), std::logic_error);
+}
+
 TEST(Controller, AnotherControllerDrivesAndIsToldTheTaskButNoTruth) {
   const spec::ScenarioSpec s = shortScenario(3.0);
   experiment::Trial trial(s, 11, std::make_unique<Scripted>(Scripted::Fault::kNone));
