@@ -15,6 +15,16 @@ option(CORRIDOR_SANITIZE_THREAD "Build with ThreadSanitizer (tools/tsan.sh)" OFF
 option(CORRIDOR_FUZZ "Build the libFuzzer targets (YAML loaders, journal) with clang (tools/fuzz.sh)" OFF)
 option(CORRIDOR_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(CORRIDOR_BUILD_BENCHMARKS "Build corridor-bench (Google Benchmark)" ON)
+if(CORRIDOR_SANITIZE OR CORRIDOR_SANITIZE_THREAD OR CORRIDOR_FUZZ)
+  set(corridor_python_module_default OFF)
+else()
+  set(corridor_python_module_default ON)
+endif()
+option(CORRIDOR_BUILD_PYTHON_MODULE "Build the Python module corridor_sim (not under sanitizers)"
+       ${corridor_python_module_default})
+
+# The Python module links every library into one shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -24,10 +34,19 @@ endif()
 include(cmake/CorridorWarnings.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# Debian's python3 is the one with Debian's numpy and pandas (a pyenv python first on PATH has
+# neither).
+set(PYBIND11_FINDPYTHON ON)
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module Development.Embed)
+find_package(pybind11 2.6 CONFIG REQUIRED)
 
 add_subdirectory(nav)
 add_subdirectory(sensors)
 add_subdirectory(sim)
+add_subdirectory(python)
 add_subdirectory(tools)
 
 if(CORRIDOR_BUILD_TESTS)

@@ -23,10 +23,12 @@ class PaperController final : public Controller {
   /// The stack, for its perception's last result and its output (grids, lines, ND) in views,
   /// bags and the failure-cause evidence.
   [[nodiscard]] const Navigator& navigator() const { return *navigator_; }
+  /// What the last reset() was told (the frames' intrinsics, the mount).
+  [[nodiscard]] const ControllerInfo& info() const { return info_; }
 
  private:
   NavigatorParams params_;
-  CameraMount nominal_mount_;
+  ControllerInfo info_;
   std::optional<Navigator> navigator_;
 };
 

@@ -21,7 +21,9 @@ add_executable(corridor-sim
   video_command.cpp
 )
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(corridor-sim PRIVATE corridor_sim corridor_render corridor_rosbag corridor_video CLI11::CLI11 nlohmann_json::nlohmann_json corridor_warnings)
+target_link_libraries(corridor-sim PRIVATE corridor_sim corridor_render corridor_rosbag corridor_video
+  corridor_python_controller pybind11::embed CLI11::CLI11 nlohmann_json::nlohmann_json
+  corridor_warnings)
 
 if(CORRIDOR_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

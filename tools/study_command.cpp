@@ -1,3 +1,4 @@
+#include "tools/cli_controllers.h"
 #include "tools/study_command.h"
 
 #include <signal.h>
@@ -133,6 +134,14 @@ std::optional<PreparedStudy> prepareStudy(const StudyOptions& options, int& refu
     return std::nullopt;
   }
   if (p.asked.trials > 0) p.study.trials = p.asked.trials;
+  // Each condition's controller is made once before anything is written: a missing class or
+  // parameters it refuses are the study file's error.
+  try {
+    cliControllers().check(p.study);
+  } catch (const sim::experiment::ControllerSetupError& e) {
+    errors << "corridor-sim: study: " << e.what() << '\n';
+    return std::nullopt;
+  }
   return p;
 }
 
@@ -166,6 +175,12 @@ std::vector<sim::experiment::TrialRecord> runMissingTrials(
     return done.count({condition, index}) != 0;
   };
   run.stop = &g_stop_requested;
+  run.controllers = &cliControllers();
+  // Python's lock would serialise threads: Python controllers get a process each.
+  if (threads > 1 && sim::experiment::ControllerCatalogue::needsPython(p.study)) {
+    run.processes = true;
+    run.fork_hooks = cliForkHooks();
+  }
   run.progress = [&](const sim::experiment::TrialRecord& r, double seconds) {
     folder.append(r);
     ++journaled;
