@@ -92,6 +92,8 @@ class PythonController final : public nav::Controller {
 }  // namespace
 
 PythonController::PythonController(py::object instance) : instance_(std::move(instance)) {
+  // numpy's import is the frames' to pay, not the first command's budget.
+  (void)py::module_::import("numpy");
   for (const char* method : {"reset", "command"}) {
     if (!py::hasattr(instance_, method) || !PyCallable_Check(instance_.attr(method).ptr())) {
       throw std::invalid_argument(typeName(instance_) + " has no method " + method + "()");

@@ -144,3 +144,13 @@ if(NOT CORRIDOR_SANITIZE)
                    $<TARGET_FILE:corridor-sim> ${PROJECT_SOURCE_DIR})
   set_tests_properties(SlurmStudy PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 endif()
+
+# The Python module's tests (pytest), against the module and corridor-sim of this build.
+if(CORRIDOR_BUILD_PYTHON_MODULE)
+  add_test(NAME PythonModule
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(PythonModule PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;CORRIDOR_SIM_EXE=$<TARGET_FILE:corridor-sim>;CORRIDOR_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    TIMEOUT 900)
+endif()
