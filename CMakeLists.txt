@@ -48,6 +48,7 @@ add_subdirectory(sensors)
 add_subdirectory(sim)
 add_subdirectory(python)
 add_subdirectory(tools)
+include(cmake/CorridorInstall.cmake)
 
 if(CORRIDOR_BUILD_TESTS)
   enable_testing()

@@ -7,8 +7,8 @@
 
 #include "nav/camera_mount.h"
 #include "nav/depth_frame.h"
-#include "nav/skirting_line.h"
 #include "nav/pose2.h"
+#include "nav/skirting_line.h"
 #include "nav/velocity_command.h"
 
 namespace corridor::nav {
@@ -32,8 +32,8 @@ struct ControllerFrame {
   /// The frame as the Kinect delivered it (NaN where it gave no depth); null in a slot in which
   /// the depth stream delivered nothing (a Kinect restarting its projector).
   const DepthFrame* depth = nullptr;
-  Pose2 odometry;      ///< the wheel-odometry pose (drifts; not the true pose)
-  double time_s = 0.0; ///< the cycle's time
+  Pose2 odometry;       ///< the wheel-odometry pose (drifts; not the true pose)
+  double time_s = 0.0;  ///< the cycle's time
 };
 
 /// A controller that cannot go on (its own error, a model that failed to load): the trial ends

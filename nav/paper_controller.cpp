@@ -11,9 +11,9 @@ void PaperController::reset(const ControllerInfo& info) {
 }
 
 std::optional<VelocityCommand> PaperController::command(const ControllerFrame& frame) {
-  const NavigatorOutput& out = frame.depth != nullptr
-                                   ? navigator_->step(*frame.depth, info_.nominal_mount, frame.odometry)
-                                   : navigator_->withoutFrame(frame.time_s);
+  const NavigatorOutput& out =
+      frame.depth != nullptr ? navigator_->step(*frame.depth, info_.nominal_mount, frame.odometry)
+                             : navigator_->withoutFrame(frame.time_s);
   if (!out.command_sent) return std::nullopt;
   return out.command;
 }

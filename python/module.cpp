@@ -40,7 +40,9 @@ ControllerCatalogue moduleCatalogue() {
 class SteppedTrial {
  public:
   SteppedTrial(ScenarioSpec scenario, std::uint64_t seed, std::string condition, int index)
-      : scenario_(std::move(scenario)), seed_(seed), condition_(std::move(condition)),
+      : scenario_(std::move(scenario)),
+        seed_(seed),
+        condition_(std::move(condition)),
         index_(index) {}
 
   py::object reset(std::optional<std::uint64_t> seed) {
@@ -80,8 +82,7 @@ class SteppedTrial {
 std::string runTrialJson(const ScenarioSpec& scenario, std::uint64_t seed, py::object controller,
                          const std::string& condition, int index) {
   std::unique_ptr<nav::Controller> made =
-      controller.is_none() ? moduleCatalogue().make(scenario)
-                           : pythonController(controller);
+      controller.is_none() ? moduleCatalogue().make(scenario) : pythonController(controller);
   const py::gil_scoped_release unlocked;
   Trial trial(scenario, seed, std::move(made), condition, index);
   return sim::experiment::toJsonLine(trial.run());
@@ -184,10 +185,9 @@ void bindTrials(py::module_& m) {
       .def_property_readonly("time_s", [](const SteppedTrial& t) { return t.trial().time(); })
       .def_property_readonly(
           "info", [](const SteppedTrial& t) { return infoObject(t.trial().controllerInfo()); })
-      .def_property_readonly("record_json",
-                             [](const SteppedTrial& t) {
-                               return sim::experiment::toJsonLine(t.trial().record());
-                             })
+      .def_property_readonly(
+          "record_json",
+          [](const SteppedTrial& t) { return sim::experiment::toJsonLine(t.trial().record()); })
       .def_property_readonly(
           "true_pose",
           [](const SteppedTrial& t) {
@@ -201,8 +201,8 @@ void bindTrials(py::module_& m) {
              return std::make_unique<nav::PaperController>(s.navigation);
            }),
            py::arg("scenario"))
-      .def("reset", [](nav::PaperController& c,
-                       const py::object& info) { c.reset(infoFromObject(info)); })
+      .def("reset",
+           [](nav::PaperController& c, const py::object& info) { c.reset(infoFromObject(info)); })
       .def("command", [](nav::PaperController& c, const py::object& frame) -> py::object {
         nav::ControllerFrame input;
         const py::tuple odometry = frame.attr("odometry");

@@ -142,8 +142,8 @@ py::object frameObject(const nav::ControllerFrame& frame) {
     fields["stamp_s"] = py::none();
   }
   fields["delivered"] = frame.depth != nullptr;
-  fields["odometry"] = py::make_tuple(frame.odometry.x_m, frame.odometry.y_m,
-                                      frame.odometry.yaw_rad);
+  fields["odometry"] =
+      py::make_tuple(frame.odometry.x_m, frame.odometry.y_m, frame.odometry.yaw_rad);
   fields["time_s"] = frame.time_s;
   return simpleNamespace(fields);
 }
@@ -199,8 +199,8 @@ nav::ControllerInfo infoFromObject(const py::handle& info) {
 
 nav::DepthFrame depthFrameFromObject(const py::handle& frame,
                                      const nav::CameraIntrinsics& intrinsics) {
-  const auto depth = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(
-      frame.attr("depth"));
+  const auto depth =
+      py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(frame.attr("depth"));
   if (!depth || depth.ndim() != 2 || depth.shape(0) != intrinsics.height ||
       depth.shape(1) != intrinsics.width) {
     throw std::invalid_argument("frame.depth: expected a " + std::to_string(intrinsics.height) +
@@ -236,8 +236,8 @@ std::unique_ptr<nav::Controller> makePythonController(const sim::spec::ScenarioS
   const sim::spec::ControllerSpec& spec = scenario.controller;
   const py::gil_scoped_acquire gil;
   try {
-    const py::object instance = loaderModule().attr("make_controller")(
-        spec.python_file, spec.class_name, spec.params_json);
+    const py::object instance =
+        loaderModule().attr("make_controller")(spec.python_file, spec.class_name, spec.params_json);
     return std::make_unique<PythonController>(instance);
   } catch (const py::error_already_set& e) {
     throw std::runtime_error(pythonError(e));

@@ -154,3 +154,12 @@ if(CORRIDOR_BUILD_PYTHON_MODULE)
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;CORRIDOR_SIM_EXE=$<TARGET_FILE:corridor-sim>;CORRIDOR_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     TIMEOUT 900)
 endif()
+
+# The C++ example, built against an install of this build into a temporary prefix. Not under the
+# sanitizers: the example is built without them and could not load their runtime.
+if(NOT CORRIDOR_SANITIZE AND NOT CORRIDOR_SANITIZE_THREAD)
+  add_test(NAME CppControllerExample
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/cpp_example_test.sh ${CMAKE_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(CppControllerExample PROPERTIES TIMEOUT 900)
+endif()

@@ -11,6 +11,7 @@ CORRIDOR_PACKAGES=(
   libxml2-utils poppler-utils
   librosbag-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev libtf2-msgs-dev
   libvisualization-msgs-dev librcpputils-dev libament-index-cpp-dev python3-rosbag
+  pybind11-dev python3-dev python3-numpy python3-pandas python3-pytest python3-pil
 )
 
 # corridor_install_missing_packages [PACKAGE...]: those given (default: CORRIDOR_PACKAGES).

@@ -1,5 +1,5 @@
-#include "tools/cli_controllers.h"
 #include "tools/run_command.h"
+#include "tools/cli_controllers.h"
 
 #include <CLI/CLI.hpp>
 

@@ -1,5 +1,5 @@
-#include "tools/cli_controllers.h"
 #include "tools/snapshot_command.h"
+#include "tools/cli_controllers.h"
 
 #include <CLI/CLI.hpp>
 
@@ -129,7 +129,8 @@ int runFramesCommand(const FramesOptions& options, std::ostream& out, std::ostre
     panel.writePng((dir / "panel.png").string());
     sim::io::writeFileAtomically(
         (dir / "nav.json").string(),
-        sim::io::navigatorRecordJson(trial.navigation(), sim::render::navigatorOrNone(trial).perception().result()));
+        sim::io::navigatorRecordJson(trial.navigation(),
+                                     sim::render::navigatorOrNone(trial).perception().result()));
     sim::io::writeFileAtomically((dir / "stats.txt").string(), trialFrameStatsText(trial));
   } catch (const sim::io::IoError& e) {
     return reportIoError("frames", e, errors);

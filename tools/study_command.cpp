@@ -1,5 +1,5 @@
-#include "tools/cli_controllers.h"
 #include "tools/study_command.h"
+#include "tools/cli_controllers.h"
 
 #include <signal.h>
 #include <unistd.h>

@@ -1,5 +1,5 @@
-#include "tools/cli_controllers.h"
 #include "tools/study_replays.h"
+#include "tools/cli_controllers.h"
 
 #include <stdexcept>
 

@@ -39,8 +39,9 @@ std::unique_ptr<nav::Controller> ControllerCatalogue::make(
       return std::make_unique<nav::PaperController>(scenario.navigation);
     case spec::ControllerSpec::Kind::kPython:
       if (!python_) {
-        refuse(spec, "this program cannot run Python controllers (corridor-sim and the Python "
-                     "module corridor_sim can)");
+        refuse(spec,
+               "this program cannot run Python controllers (corridor-sim and the Python "
+               "module corridor_sim can)");
       }
       factory = &python_;
       break;

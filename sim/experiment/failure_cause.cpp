@@ -165,21 +165,24 @@ bool floorLost(Frames window, const FailureCauseRules& rules) {
   });
 }
 
+// Rule 5: the true heading pointed back up the corridor in most of the window's frames.
+bool turnedBack(Frames window, const FailureCauseRules& rules) {
+  const auto any = [](const FrameEvidence&) { return true; };
+  return moreThanShare(window, rules.share, any, [&](const FrameEvidence& f) {
+    return std::abs(nav::wrapAngle(f.heading_rad)) > rules.turned_back_rad;
+  });
+}
+
 // Rules 4-7 of failureCause over the window's frames, in their order; kNone when none holds.
 // What the robot did (ND blocked, heading back) before what it saw: a robot that has turned
 // back follows the other wall, whose line is then "wrong" as a consequence.
 FailureCause navigationCause(Frames window, const FailureCauseRules& rules) {
-  const auto any = [](const FrameEvidence&) { return true; };
   const double share = rules.share;
   if (moreThanShare(window, share, delivered,
                     [](const FrameEvidence& f) { return f.status == nav::NavStatus::kNoValley; })) {
     return FailureCause::kNoValley;
   }
-  if (moreThanShare(window, share, any, [&](const FrameEvidence& f) {
-        return std::abs(nav::wrapAngle(f.heading_rad)) > rules.turned_back_rad;
-      })) {
-    return FailureCause::kTurnedBack;
-  }
+  if (turnedBack(window, rules)) return FailureCause::kTurnedBack;
   if (moreThanShare(window, share, perceived,
                     [](const FrameEvidence& f) { return !f.followed_line_found; })) {
     return FailureCause::kFollowedLineLost;
@@ -214,6 +217,9 @@ FailureCause failureCause(const TrialRecord& record, const std::vector<FrameEvid
                                       [](const FrameEvidence& f) { return f.stack_seen; });
   // Without the paper's stack nothing tells what the controller mapped or perceived.
   if (!stack_seen) {
+    if (turnedBack(lastFrames(frames, record.time_s, rules.window_s), rules)) {
+      return FailureCause::kTurnedBack;
+    }
     if (collision && !contact.in_view) return FailureCause::kObstacleOutOfView;
     if (progressStalled(record, rules)) return FailureCause::kProgressStalled;
     return FailureCause::kUnknown;

@@ -59,7 +59,7 @@ bool takeLines(std::string& buffer, int count, std::vector<std::string>& lines) 
 // The next trial number from fd; std::nullopt at the end of the input.
 std::optional<std::size_t> readTrialNumber(int fd, std::string& buffer) {
   char chunk[256];
-  for (std::size_t end = buffer.find('\n'); ; end = buffer.find('\n')) {
+  for (std::size_t end = buffer.find('\n');; end = buffer.find('\n')) {
     if (end != std::string::npos) {
       const std::size_t number = std::stoul(buffer.substr(0, end));
       buffer.erase(0, end + 1);
@@ -277,7 +277,8 @@ void runJobsInProcesses(const spec::StudySpec& study, const std::vector<StudyJob
                         std::vector<char>& ran) {
   if (jobs.empty()) return;
   // A worker that died must not take this process with it when its pipe is written.
-  struct sigaction ignore {}, previous {};
+  struct sigaction ignore {
+  }, previous{};
   ignore.sa_handler = SIG_IGN;
   ::sigaction(SIGPIPE, &ignore, &previous);
   std::vector<Worker> workers;

@@ -185,8 +185,7 @@ std::optional<nav::ControllerFrame> Trial::awaitCommand() {
   return senseSlot();
 }
 
-void Trial::answer(std::optional<nav::VelocityCommand> command,
-                   const nav::Navigator* decided_by) {
+void Trial::answer(std::optional<nav::VelocityCommand> command, const nav::Navigator* decided_by) {
   if (!awaiting_) throw std::logic_error("Trial::answer: no slot awaits a command");
   awaiting_ = false;
   stack_ = decided_by;

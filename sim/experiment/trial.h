@@ -111,9 +111,7 @@ class Trial {
   }
   /// The paper's navigation stack, for its parameters and its perception's last result (grids,
   /// lines, points) beside navigation(); null when another controller drives.
-  [[nodiscard]] const nav::Navigator* navigator() const {
-    return stack_;
-  }
+  [[nodiscard]] const nav::Navigator* navigator() const { return stack_; }
   /// What the controller was told at the start.
   [[nodiscard]] const nav::ControllerInfo& controllerInfo() const { return controller_info_; }
   /// The scenario as this trial runs it.

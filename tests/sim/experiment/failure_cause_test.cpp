@@ -109,6 +109,30 @@ TEST(FailureCause, ABodyInViewButNeverInTheGridIsObstacleUnseen) {
   EXPECT_EQ(causeOf(r, other), FailureCause::kObstacleUnseen);
 }
 
+TEST(FailureCause, AnotherControllersTrialIsJudgedOnlyByWhatTheTrialCanSee) {
+  // No perception, status, lines or grid: only the stream, the heading, the view and progress.
+  const auto blind_stack = [](FrameEvidence& f, double) {
+    f.stack_seen = false;
+    f.followed_line_found = false;
+    f.perception = nav::PerceptionStatus::kEmptyFrame;
+  };
+  const auto in_view = frames([&](FrameEvidence& f, double before) {
+    blind_stack(f, before);
+    if (before < 0.5) f.bodies.push_back({kBox, 0.04, false});
+  });
+  EXPECT_EQ(causeOf(failedTrial(TrialOutcome::kCollision, kBox), in_view), FailureCause::kUnknown);
+  EXPECT_EQ(causeOf(failedTrial(TrialOutcome::kCollision, kBox), frames(blind_stack)),
+            FailureCause::kObstacleOutOfView);
+  const auto back = frames([&](FrameEvidence& f, double before) {
+    blind_stack(f, before);
+    f.heading_rad = 3.0;
+  });
+  EXPECT_EQ(causeOf(failedTrial(TrialOutcome::kTimeout), back), FailureCause::kTurnedBack);
+  EXPECT_EQ(causeOf(failedTrial(TrialOutcome::kTimeout), frames(blind_stack)),
+            FailureCause::kUnknown);
+  EXPECT_EQ(causeOf(failedTrial(TrialOutcome::kControllerError), frames()), FailureCause::kNone);
+}
+
 TEST(FailureCause, ABodyInTheGridInTheLastSecondIsCollisionSeen) {
   const auto r = failedTrial(TrialOutcome::kCollision, kBox);
   const auto mapped_once = frames([](FrameEvidence& f, double before) {

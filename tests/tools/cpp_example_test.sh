@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs this build into a temporary prefix, builds examples/cpp_controller against it as a
+# user would (find_package(CorridorSim)), and runs its study for one trial per condition.
+#   cpp_example_test.sh BUILD_DIR SOURCE_DIR
+set -euo pipefail
+build=$1
+source=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cmake --install "$build" --prefix "$work/prefix" >/dev/null
+test -f "$work/prefix/lib/cmake/CorridorSim/CorridorSimConfig.cmake"
+test -f "$work/prefix/include/corridor-sim/nav/controller.h"
+test -f "$work/prefix/share/corridor-sim/scenarios/table1.yaml"
+cmake -S "$source/examples/cpp_controller" -B "$work/example" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
+cmake --build "$work/example" -j2 >/dev/null
+"$work/example/cpp_controller" "$source/examples/cpp_controller/study.yaml" 1 2 | tee "$work/out"
+grep -Eq '^paper: [01]/1$' "$work/out"
+grep -Eq '^gap_seeker: [01]/1$' "$work/out"
+grep -q '^Fisher p: ' "$work/out"
+# A study naming a controller the program did not register is refused, located.
+sed 's/cpp: gap_seeker/cpp: nobody/' "$source/examples/cpp_controller/study.yaml" \
+  >"$source/examples/cpp_controller/.unregistered_$$.yaml"
+status=0
+"$work/example/cpp_controller" "$source/examples/cpp_controller/.unregistered_$$.yaml" 1 \
+  2>"$work/err" || status=$?
+rm -f "$source/examples/cpp_controller/.unregistered_$$.yaml"
+test "$status" -eq 2
+grep -q "controller: no C++ controller named 'nobody'" "$work/err"
+echo "cpp_example_test: ok"
