@@ -10,6 +10,12 @@ target_link_libraries(corridor_python_controller PUBLIC corridor_experiment pybi
                                                         Python::Module
                                                  PRIVATE corridor_warnings)
 
+# An interpreter inside a program that is not Python: corridor-sim and corridor-bench.
+add_library(corridor_python_embedded STATIC embedded_interpreter.cpp)
+set_target_properties(corridor_python_embedded PROPERTIES CXX_VISIBILITY_PRESET hidden)
+target_link_libraries(corridor_python_embedded PUBLIC corridor_python_controller pybind11::embed
+                                               PRIVATE corridor_warnings)
+
 # The module is a shared object that Python's own (uninstrumented) interpreter loads: it is not
 # built under the sanitizers, whose runtime must come first in the process.
 if(CORRIDOR_BUILD_PYTHON_MODULE)

@@ -22,7 +22,7 @@ add_executable(corridor-sim
 )
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(corridor-sim PRIVATE corridor_sim corridor_render corridor_rosbag corridor_video
-  corridor_python_controller pybind11::embed CLI11::CLI11 nlohmann_json::nlohmann_json
+  corridor_python_embedded CLI11::CLI11 nlohmann_json::nlohmann_json
   corridor_warnings)
 
 if(CORRIDOR_BUILD_BENCHMARKS)
@@ -33,10 +33,12 @@ if(CORRIDOR_BUILD_BENCHMARKS)
     bench/navigator_bench.cpp
     bench/perception_bench.cpp
     bench/physics_bench.cpp
+    bench/python_study_bench.cpp
     bench/snapshot_bench.cpp
     bench/trial_bench.cpp
   )
-  target_link_libraries(corridor-bench PRIVATE corridor_sim corridor_render corridor_nav benchmark::benchmark
+  target_link_libraries(corridor-bench PRIVATE corridor_sim corridor_render corridor_nav
+                                               corridor_python_embedded benchmark::benchmark
                                                corridor_warnings)
 endif()
 if(TARGET corridor-bench)
