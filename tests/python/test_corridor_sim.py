@@ -192,3 +192,17 @@ def test_bad_inputs_are_python_errors(tmp_path):
         cs.run_trial(scenario, 1, controller=object())
     with pytest.raises(FileNotFoundError, match="trials.jsonl"):
         cs.read_study(str(tmp_path))
+
+
+def test_a_scenario_file_naming_a_python_controller_runs_with_corridor_sim_run(
+        short_scenario, corridor_sim_exe):
+    path = short_scenario(2.0, extra="controller: " + controller("Straight", {"speed_mps": 0.2})
+                          + "\n")
+    result = run_cli(corridor_sim_exe, "run", path, "--seed", "4", "--json")
+    assert result.returncode == 1, result.stderr  # a timeout: the trial failed, as a result
+    record = json.loads(result.stdout)
+    assert record["outcome"] == "timeout"
+    assert record == cs.run_trial(cs.load_scenario(path), 4)
+    # The same scenario from Python, with the controller object given instead, is the same trial.
+    assert record == cs.run_trial(cs.load_scenario(path), 4,
+                                  controller=_controllers().Straight(speed_mps=0.2))
