@@ -20,8 +20,8 @@ struct ControllerInfo {
   CameraIntrinsics intrinsics;  ///< of every depth frame of the trial
   CameraMount nominal_mount;    ///< where the Kinect is meant to sit (not where the trial put it)
   double frame_rate_hz = 30.0;  ///< how often command() is called
-  double corridor_width_m = 2.0;
-  WallSide follow_side = WallSide::kRight;
+  double corridor_width_m = 2.0;             ///< the corridor's width (the paper's TD_o)
+  WallSide follow_side = WallSide::kRight;  ///< the wall the task says to follow
   double max_linear_mps = 0.5;     ///< the drive's limits: faster commands are clipped
   double max_angular_radps = 1.0;  ///< (see max_linear_mps)
   std::uint64_t seed = 0;          ///< the trial's seed, for a controller that draws numbers
@@ -44,6 +44,13 @@ class ControllerError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Not a controller's failure but a request to stop everything, raised through a controller
+/// (Ctrl-C while Python runs one): it ends the trial, and the study, instead of being recorded.
+class ControllerAbort : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// The seam between the simulated robot and its navigation: each frame slot the controller gets
 /// what the robot's software would have and returns the (v, w) to send, or nothing to send none
 /// (the drive keeps its last command until the robot's watchdog halts it). The paper's stack is
@@ -51,7 +58,8 @@ class ControllerError : public std::runtime_error {
 class Controller {
  public:
   virtual ~Controller() = default;
-  /// Starts a trial: forget everything from any earlier one.
+  /// Starts a trial: forget everything from any earlier one. May throw: the trial then ends as
+  /// controller_error at its first frame slot.
   virtual void reset(const ControllerInfo& info) = 0;
   /// The command for this cycle, or std::nullopt to send none. May throw (see ControllerError).
   virtual std::optional<VelocityCommand> command(const ControllerFrame& frame) = 0;

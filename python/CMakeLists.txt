@@ -2,7 +2,7 @@
 # which embeds an interpreter, and into the module), and the module corridor_sim itself. Python
 # and pybind11 are found at the top level, where corridor-sim sees their targets too.
 
-add_library(corridor_python_controller STATIC python_controller.cpp)
+add_library(corridor_python_controller STATIC python_controller.cpp python_fork_hooks.cpp)
 # pybind11's types are hidden; a class holding one must be too.
 set_target_properties(corridor_python_controller PROPERTIES CXX_VISIBILITY_PRESET hidden)
 target_include_directories(corridor_python_controller PUBLIC ${PROJECT_SOURCE_DIR})

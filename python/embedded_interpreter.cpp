@@ -3,6 +3,7 @@
 #include <pybind11/embed.h>
 
 #include "python/python_controller.h"
+#include "python/python_fork_hooks.h"
 
 namespace corridor::python {
 

@@ -5,6 +5,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <optional>
@@ -13,6 +14,7 @@
 
 #include "nav/paper_controller.h"
 #include "python/python_controller.h"
+#include "python/python_fork_hooks.h"
 #include "sim/experiment/controller_catalogue.h"
 #include "sim/experiment/study.h"
 #include "sim/experiment/trial.h"
@@ -94,6 +96,11 @@ std::vector<std::string> runStudyJson(const StudySpec& study, int threads, int s
                                       const py::object& progress) {
   ControllerCatalogue catalogue = moduleCatalogue();
   StudySpec run = study;
+  for (const auto& [name, factory] : controllers) {
+    const bool known = std::any_of(study.conditions.begin(), study.conditions.end(),
+                                   [&](const auto& c) { return c.name == name; });
+    if (!known) throw py::key_error("controllers: the study has no condition '" + name + "'");
+  }
   for (auto& condition : run.conditions) {
     const auto found = controllers.find(condition.name);
     if (found == controllers.end()) continue;

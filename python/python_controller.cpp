@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/experiment/first_line.h"
+
 namespace corridor::python {
 
 namespace py = pybind11;
@@ -18,10 +20,17 @@ py::object simpleNamespace(const py::dict& fields) {
   return py::module_::import("types").attr("SimpleNamespace")(**fields);
 }
 
-std::string firstLine(const std::string& text) { return text.substr(0, text.find('\n')); }
-
 // What a Python error says in one line: "TypeError: bad operand".
-std::string pythonError(const py::error_already_set& e) { return firstLine(e.what()); }
+std::string pythonError(const py::error_already_set& e) {
+  return sim::experiment::firstLine(e.what());
+}
+
+// A Python error from a controller as the trial takes it: an Exception is the controller's
+// failure; KeyboardInterrupt or SystemExit (no Exception) asks to stop everything.
+[[noreturn]] void throwControllerFailure(const py::error_already_set& e) {
+  if (e.matches(PyExc_Exception)) throw nav::ControllerError(pythonError(e));
+  throw nav::ControllerAbort(pythonError(e));
+}
 
 std::string typeName(const py::handle& object) {
   return py::str(py::type::handle_of(object).attr("__name__"));
@@ -111,7 +120,7 @@ void PythonController::reset(const nav::ControllerInfo& info) {
   try {
     instance_.attr("reset")(infoObject(info));
   } catch (const py::error_already_set& e) {
-    throw nav::ControllerError("reset(): " + pythonError(e));
+    throwControllerFailure(e);
   }
 }
 
@@ -120,7 +129,7 @@ std::optional<nav::VelocityCommand> PythonController::command(const nav::Control
   try {
     return commandFromObject(instance_.attr("command")(frameObject(frame)));
   } catch (const py::error_already_set& e) {
-    throw nav::ControllerError(pythonError(e));
+    throwControllerFailure(e);
   }
 }
 
@@ -242,32 +251,6 @@ std::unique_ptr<nav::Controller> makePythonController(const sim::spec::ScenarioS
   } catch (const py::error_already_set& e) {
     throw std::runtime_error(pythonError(e));
   }
-}
-
-sim::experiment::ForkHooks pythonForkHooks() {
-  // One fork at a time, from one thread: the state taken before is released after.
-  static PyGILState_STATE state;
-  sim::experiment::ForkHooks hooks;
-  hooks.before = [] {
-    state = PyGILState_Ensure();
-    PyOS_BeforeFork();
-  };
-  hooks.after_in_parent = [] {
-    PyOS_AfterFork_Parent();
-    PyGILState_Release(state);
-  };
-  hooks.after_in_child = [] {
-    PyOS_AfterFork_Child();
-    PyGILState_Release(state);
-  };
-  hooks.child_exiting = [] {
-    const py::gil_scoped_acquire gil;
-    const py::module_ sys = py::module_::import("sys");
-    for (const char* stream : {"stdout", "stderr"}) {
-      if (!sys.attr(stream).is_none()) sys.attr(stream).attr("flush")();
-    }
-  };
-  return hooks;
 }
 
 }  // namespace corridor::python

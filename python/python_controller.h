@@ -8,7 +8,6 @@
 #include <optional>
 
 #include "nav/controller.h"
-#include "sim/experiment/study_processes.h"
 #include "sim/spec/scenario_spec.h"
 
 namespace corridor::python {
@@ -47,9 +46,5 @@ namespace corridor::python {
 /// Python error's first line (a SyntaxError, a missing class, a TypeError for parameters).
 [[nodiscard]] std::unique_ptr<nav::Controller> makePythonController(
     const sim::spec::ScenarioSpec& scenario);
-
-/// What a process with an interpreter does around fork(): take the GIL and let Python mend its
-/// locks (PyOS_BeforeFork and its after-fork halves), flush Python's output when a worker ends.
-[[nodiscard]] sim::experiment::ForkHooks pythonForkHooks();
 
 }  // namespace corridor::python

@@ -11,7 +11,7 @@ A controller is any object with two methods:
                      frame.delivered, frame.stamp_s, frame.odometry (x_m, y_m, yaw_rad from the
                      wheels), frame.time_s. Returns (v_mps, w_radps), or None to send nothing.
 
-Ground truth never reaches a controller. See examples/python/ and docs/python.md.
+Ground truth never reaches a controller. See examples/python/ and docs/controllers.md.
 """
 
 import json

@@ -1,7 +1,9 @@
 """A Gymnasium-style environment over one corridor-sim trial, without depending on gymnasium.
 
-reset(seed=None) -> (observation, info); step(action) -> (observation, reward, terminated,
-truncated, info). The observation is the frame a controller gets (see corridor_sim); the action
+reset(seed=None, options=None) -> (observation, info); step(action) -> (observation, reward,
+terminated, truncated, info). Each episode is one trial: reset(seed=S) runs trial seed S, and
+reset() the seed after the last episode's (the scenario's seed first), so that episodes differ
+and any one replays by its seed (info["seed"]). The observation is the frame a controller gets (see corridor_sim); the action
 is (v_mps, w_radps), or None to send nothing this slot.
 
 Reward: the robot's progress along the corridor in metres during the step, the true x (down the
@@ -28,10 +30,15 @@ class CorridorEnv:
         self._x = None
         self._last = None
 
-    def reset(self, seed=None):
-        """Starts a new trial (with `seed`, if given, else the last one) -> (observation, info)."""
+    def reset(self, seed=None, options=None):
+        """Starts a new trial -> (observation, info): trial seed `seed`, or the one after the last
+        episode's. `options` is accepted for Gymnasium's signature and must be None or empty."""
+        if options:
+            raise ValueError("CorridorEnv.reset takes no options")
         if seed is not None:
             self._seed = seed
+        elif self._x is not None:
+            self._seed += 1
         observation = self._trial.reset(self._seed)
         self._x = self._trial.true_pose[0]
         self._last = observation
@@ -57,6 +64,9 @@ class CorridorEnv:
         return (observation if observation is not None else self._last, reward, terminated,
                 truncated, info)
 
+    def close(self):
+        """Nothing to release: each reset() builds its trial afresh."""
+
     @property
     def controller_info(self):
         """What a controller's reset(info) would be told."""
@@ -68,7 +78,8 @@ class CorridorEnv:
         return json.loads(self._trial.record_json)
 
     def _info(self):
-        info = {"time_s": self._trial.time_s, "true_pose": self._trial.true_pose}
+        info = {"time_s": self._trial.time_s, "true_pose": self._trial.true_pose,
+                "seed": self._seed}
         if self._trial.finished:
             info["outcome"] = self.record["outcome"]
         return info

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "nav/paper_controller.h"
+#include "sim/experiment/first_line.h"
 
 namespace corridor::sim::experiment {
 
@@ -12,9 +13,6 @@ namespace {
 [[noreturn]] void refuse(const spec::ControllerSpec& spec, const std::string& problem) {
   throw ControllerSetupError((spec.where.empty() ? "controller" : spec.where) + ": " + problem);
 }
-
-// The first line of a message: a record and the CLI show one line.
-std::string firstLine(const std::string& text) { return text.substr(0, text.find('\n')); }
 
 }  // namespace
 

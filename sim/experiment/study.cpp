@@ -40,6 +40,16 @@ spec::ScenarioSpec trialScenario(const spec::StudySpec& study,
   return scenario;
 }
 
+TrialRecord runStudyJob(const spec::StudySpec& study, const StudyJob& job,
+                        const StudyRunOptions& options) {
+  const spec::ScenarioSpec scenario = trialScenario(study, *job.condition, job.index);
+  const ControllerCatalogue paper_only;
+  const ControllerCatalogue& catalogue =
+      options.controllers != nullptr ? *options.controllers : paper_only;
+  Trial trial(scenario, job.seed, catalogue.make(scenario), job.condition->name, job.index);
+  return trial.run();
+}
+
 namespace {
 
 // Runs `jobs` on options.threads threads of this process (see runJobsInProcesses).

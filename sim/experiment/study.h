@@ -49,6 +49,11 @@ struct StudyRunOptions {
   ForkHooks fork_hooks;
 };
 
+/// Runs the trial of `job` as runStudy does, driven by the controller the options' catalogue
+/// makes for its scenario (the paper's stack without one).
+[[nodiscard]] TrialRecord runStudyJob(const spec::StudySpec& study, const StudyJob& job,
+                                      const StudyRunOptions& options);
+
 /// Runs the study's trials that `options` selects and returns the records of those that ran to
 /// their end, in canonical order (conditions as listed, then trial index): the same bytes for
 /// any thread count. If a trial or the progress callback throws, no further trial starts, the

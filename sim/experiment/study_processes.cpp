@@ -1,5 +1,6 @@
 #include "sim/experiment/study_processes.h"
 
+#include <fcntl.h>
 #include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -15,6 +16,7 @@
 #include <string>
 
 #include "sim/experiment/controller_catalogue.h"
+#include "sim/experiment/first_line.h"
 #include "sim/experiment/study.h"
 #include "sim/experiment/trial.h"
 #include "sim/experiment/trial_record_json.h"
@@ -22,8 +24,6 @@
 namespace corridor::sim::experiment {
 
 namespace {
-
-std::string firstLine(const std::string& text) { return text.substr(0, text.find('\n')); }
 
 // False when the other end has gone (the worker or the study ended).
 bool writeAll(int fd, const std::string& text) {
@@ -120,9 +120,12 @@ void closeFd(int& fd) {
 // Starts a worker; the child closes what this process holds of the workers before it.
 Worker startWorker(const std::vector<Worker>& started, const spec::StudySpec& study,
                    const std::vector<StudyJob>& jobs, const StudyRunOptions& options) {
+  // Close-on-exec: a program a controller starts must not hold a worker's pipe open.
   int to_child[2], from_child[2];
-  if (::pipe(to_child) != 0) throw std::system_error(errno, std::generic_category(), "pipe");
-  if (::pipe(from_child) != 0) {
+  if (::pipe2(to_child, O_CLOEXEC) != 0) {
+    throw std::system_error(errno, std::generic_category(), "pipe");
+  }
+  if (::pipe2(from_child, O_CLOEXEC) != 0) {
     ::close(to_child[0]);
     ::close(to_child[1]);
     throw std::system_error(errno, std::generic_category(), "pipe");
@@ -212,6 +215,8 @@ class Dispatcher {
     if (n <= 0) {
       closeFd(w.answer_fd);
       closeFd(w.job_fd);
+      // A worker gone in the middle of a trial stops the study now, not after the others.
+      if (w.job) reap(w);
       return;
     }
     w.buffer.append(chunk, static_cast<std::size_t>(n));
@@ -240,9 +245,11 @@ class Dispatcher {
   }
 
   void reap(Worker& w) {
+    if (w.pid < 0) return;
     int status = 0;
     while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
     }
+    w.pid = -1;
     if (w.job && !failure_) {
       const StudyJob& job = jobs_[*w.job];
       failure_ = std::make_exception_ptr(std::runtime_error(
@@ -261,16 +268,6 @@ class Dispatcher {
 };
 
 }  // namespace
-
-TrialRecord runStudyJob(const spec::StudySpec& study, const StudyJob& job,
-                        const StudyRunOptions& options) {
-  const spec::ScenarioSpec scenario = trialScenario(study, *job.condition, job.index);
-  const ControllerCatalogue paper_only;
-  const ControllerCatalogue& catalogue =
-      options.controllers != nullptr ? *options.controllers : paper_only;
-  Trial trial(scenario, job.seed, catalogue.make(scenario), job.condition->name, job.index);
-  return trial.run();
-}
 
 void runJobsInProcesses(const spec::StudySpec& study, const std::vector<StudyJob>& jobs,
                         const StudyRunOptions& options, std::vector<TrialRecord>& records,
@@ -297,6 +294,17 @@ void runJobsInProcesses(const spec::StudySpec& study, const std::vector<StudyJob
       Dispatcher(study, jobs, options, records, ran).run(workers);
     } catch (...) {
       failure = std::current_exception();
+    }
+  }
+  // After a failure of this process's own (poll, a worker that could not be started), no worker
+  // is left running or unreaped.
+  for (Worker& w : workers) {
+    closeFd(w.job_fd);
+    closeFd(w.answer_fd);
+    if (w.pid > 0) {
+      ::kill(w.pid, SIGTERM);
+      while (::waitpid(w.pid, nullptr, 0) < 0 && errno == EINTR) {
+      }
     }
   }
   ::sigaction(SIGPIPE, &previous, nullptr);

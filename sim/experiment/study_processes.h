@@ -13,9 +13,9 @@ struct StudyRunOptions;
 
 /// One trial of a study, fixed before any runs.
 struct StudyJob {
-  const spec::StudyCondition* condition = nullptr;
-  int index = 0;
-  std::uint64_t seed = 0;
+  const spec::StudyCondition* condition = nullptr;  ///< of the study being run
+  int index = 0;                                    ///< the trial's index in its condition
+  std::uint64_t seed = 0;                           ///< trialSeed(study seed, condition, index)
 };
 
 /// What a program that holds its own process-wide state must do around fork(): Python's
@@ -26,11 +26,6 @@ struct ForkHooks {
   std::function<void()> after_in_child;   ///< in the child, first thing
   std::function<void()> child_exiting;    ///< in the child, before it ends (flush its output)
 };
-
-/// Runs the trial of `job` as runStudy does, driven by the controller the options' catalogue
-/// makes for its scenario.
-[[nodiscard]] TrialRecord runStudyJob(const spec::StudySpec& study, const StudyJob& job,
-                                      const StudyRunOptions& options);
 
 /// Runs `jobs` in options.threads worker processes (forked from this one, each running one
 /// trial at a time), handing out the next trial to whichever is free. records[j] and ran[j] are

@@ -15,6 +15,7 @@
 #include "sim/casting/raster_ray_caster.h"
 #include "sim/casting/sun_patches.h"
 #include "sim/experiment/controller_catalogue.h"
+#include "sim/experiment/first_line.h"
 #include "sim/experiment/sun_exposure.h"
 #include "sim/experiment/trial_draws.h"
 #include "sim/physics/solid_mesh.h"
@@ -24,9 +25,6 @@ namespace corridor::sim::experiment {
 namespace {
 
 constexpr double kTrajectoryPeriodS = 0.1;
-
-// The first line of a message, which a record keeps.
-std::string firstLine(const std::string& text) { return text.substr(0, text.find('\n')); }
 
 }  // namespace
 
@@ -119,8 +117,6 @@ std::unique_ptr<Trial> Trial::setUpOnly(const spec::ScenarioSpec& scenario,
 Trial::~Trial() = default;
 
 void Trial::startController(std::uint64_t trial_seed) {
-  const auto* paper = dynamic_cast<const nav::PaperController*>(controller_.get());
-  stack_ = paper != nullptr ? &paper->navigator() : nullptr;
   nav::ControllerInfo& info = controller_info_;
   info.intrinsics = sensing_->kinect.intrinsics();
   info.nominal_mount = scenario_.robot.kinect;
@@ -130,7 +126,17 @@ void Trial::startController(std::uint64_t trial_seed) {
   info.max_linear_mps = scenario_.robot.limits.max_speed_mps;
   info.max_angular_radps = scenario_.robot.limits.max_turn_rate_radps;
   info.seed = trial_seed;
-  controller_->reset(info);
+  try {
+    controller_->reset(info);
+  } catch (const nav::ControllerAbort&) {
+    throw;
+  } catch (const std::exception& e) {
+    // Recorded at the first slot, so that the record says what happened when.
+    reset_error_ = "reset(): " + firstLine(e.what());
+  }
+  // After reset(): the paper's controller builds its stack afresh there.
+  const auto* paper = dynamic_cast<const nav::PaperController*>(controller_.get());
+  stack_ = paper != nullptr ? &paper->navigator() : nullptr;
 }
 
 double Trial::time() const { return world_->time(); }
@@ -173,7 +179,7 @@ nav::ControllerFrame Trial::senseSlot() {
 void Trial::senseAndDecide() {
   const nav::ControllerFrame input = senseSlot();
   std::optional<nav::VelocityCommand> command;
-  const std::string error = askController(input, command);
+  const std::string error = reset_error_.empty() ? askController(input, command) : reset_error_;
   decideSlot(command, error);
 }
 
@@ -197,7 +203,12 @@ void Trial::decideSlot(const std::optional<nav::VelocityCommand>& command,
                        const std::string& error) {
   const bool delivered = slot_delivered_;
   if (!error.empty()) {
-    if (delivered) countDeliveredFrame(navigation());  // the frame it failed on came
+    // The slot it failed in counts, as every slot before it did.
+    if (delivered) {
+      countDeliveredFrame(navigation());
+    } else {
+      countStalledSlot();
+    }
     record_.controller_error = error;
     finish(TrialOutcome::kControllerError);
     return;
@@ -238,6 +249,8 @@ std::string Trial::askController(const nav::ControllerFrame& input,
   const auto start = std::chrono::steady_clock::now();
   try {
     command = controller_->command(input);
+  } catch (const nav::ControllerAbort&) {
+    throw;
   } catch (const std::exception& e) {
     error = firstLine(e.what());
     if (error.empty()) error = "the controller threw an exception without a message";
@@ -246,7 +259,8 @@ std::string Trial::askController(const nav::ControllerFrame& input,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double budget_s = scenario_.controller.budget_s;
   if (error.empty() && command) error = commandProblem(*command);
-  if (error.empty() && budget_s > 0.0 && seconds > budget_s) {
+  // The paper's stack is not timed: its results must not depend on the machine.
+  if (error.empty() && stack_ == nullptr && budget_s > 0.0 && seconds > budget_s) {
     error = "a command took " + std::to_string(seconds) + " s, over its budget of " +
             std::to_string(budget_s) + " s";
   }

@@ -84,8 +84,8 @@ class Trial {
   /// The command for the slot awaitCommand() returned (std::nullopt: send none), then one
   /// physics step. A non-finite command ends the trial as controller_error, as a controller's
   /// would. `decided_by`: the paper's stack that chose it, if one did (its perception then
-  /// feeds the record's counts and the failure cause, as in a trial it drives itself). Throws
-  /// std::logic_error when no slot awaits one.
+  /// feeds the record's counts and the failure cause, as in a trial it drives itself; it must
+  /// live until the next answer()). Throws std::logic_error when no slot awaits one.
   void answer(std::optional<nav::VelocityCommand> command,
               const nav::Navigator* decided_by = nullptr);
 
@@ -160,6 +160,7 @@ class Trial {
   nav::ControllerInfo controller_info_;
   nav::NavigatorOutput other_output_;  // navigation() for another controller
   nav::OccupancyGrid no_grid_;         // the grid another controller's evidence reads: empty
+  std::string reset_error_;            // what the controller's reset() threw, if it did
   nav::DepthFrame frame_;
   TrialRecord record_;
   long steps_ = 0;

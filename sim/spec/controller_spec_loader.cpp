@@ -1,6 +1,10 @@
 #include <cctype>
+#include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <regex>
 #include <filesystem>
 #include <string>
 
@@ -33,21 +37,46 @@ void appendJsonString(const std::string& text, std::string& out) {
   out += '"';
 }
 
-// A plain scalar as YAML 1.2's core schema reads it: null, a boolean, a number or a string.
+// A number in JSON's shortest form that reads back as the same double.
+std::string jsonNumber(double value) {
+  char text[32];
+  const auto end = std::to_chars(text, text + sizeof text, value).ptr;
+  return std::string(text, end);
+}
+
+// A plain scalar as YAML 1.2's core schema reads it, written as JSON: null, a boolean, an
+// integer, a float or, failing all of those, a string. A quoted scalar is always a string.
 void appendScalar(const NodeRef& node, std::string& out) {
-  const YAML::Node& n = node.node();
-  const std::string text = n.Scalar();
-  if (n.Tag() != "!") {  // an unquoted scalar
-    if (text == "null" || text == "~" || text.empty()) return void(out += "null");
-    if (text == "true" || text == "false") return void(out += text);
-    try {
-      std::size_t used = 0;
-      const double value = std::stod(text, &used);
-      if (used == text.size() && std::isfinite(value)) return void(out += text);
-    } catch (const std::exception&) {  // not a number: a string
-    }
+  static const std::regex kNull("null|Null|NULL|~|");
+  static const std::regex kBool("true|True|TRUE|false|False|FALSE");
+  static const std::regex kYesNo("yes|Yes|YES|no|No|NO|on|On|ON|off|Off|OFF|y|Y|n|N");
+  static const std::regex kInteger("[-+]?[0-9]+");
+  static const std::regex kOctal("0o[0-7]+");
+  static const std::regex kHex("0x[0-9a-fA-F]+");
+  static const std::regex kFloat("[-+]?(\\.[0-9]+|[0-9]+(\\.[0-9]*)?)([eE][-+]?[0-9]+)?");
+  static const std::regex kSpecial("[-+]?\\.(inf|Inf|INF)|\\.(nan|NaN|NAN)");
+  const std::string text = node.node().Scalar();
+  if (node.node().Tag() == "!") return appendJsonString(text, out);  // quoted
+  if (std::regex_match(text, kNull)) return void(out += "null");
+  if (std::regex_match(text, kBool)) return void(out += text[0] == 't' || text[0] == 'T' ? "true" : "false");
+  if (std::regex_match(text, kYesNo)) {
+    node.fail("write true or false, or quote it for a string (a parameter's '" + text +
+              "' would be a string, not a boolean)");
   }
-  appendJsonString(text, out);
+  if (std::regex_match(text, kSpecial)) node.fail("a parameter must be finite (JSON has no " + text + ")");
+  double value = 0.0;
+  const bool octal = std::regex_match(text, kOctal);
+  if (octal || std::regex_match(text, kHex)) {
+    errno = 0;
+    value = static_cast<double>(std::strtoull(text.c_str() + 2, nullptr, octal ? 8 : 16));
+    if (errno == ERANGE) node.fail("a parameter must fit in 64 bits, got " + text);
+  } else if (std::regex_match(text, kInteger) || std::regex_match(text, kFloat)) {
+    value = std::strtod(text.c_str(), nullptr);
+  } else {
+    return appendJsonString(text, out);
+  }
+  if (!std::isfinite(value)) node.fail("a parameter must be finite, got " + text);
+  out += jsonNumber(value);
 }
 
 // The parameters as JSON, which both a Python and a C++ controller can read.

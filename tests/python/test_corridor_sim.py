@@ -179,9 +179,12 @@ def test_the_environment_rewards_progress_and_ends_as_gymnasium_says(short_scena
     assert total > 0.2
     with pytest.raises(RuntimeError):
         env.step((0.0, 0.0))
-    # A new episode with the same seed is the same episode.
-    first, _ = env.reset(seed=3)
+    # A new episode with the same seed is the same episode; without one, the next seed's.
+    first, info = env.reset(seed=3)
+    assert info["seed"] == 3
     assert env.reset(seed=3)[0].depth.tobytes() == first.depth.tobytes()
+    second, info = env.reset()
+    assert info["seed"] == 4 and second.depth.tobytes() != first.depth.tobytes()
 
 
 def test_bad_inputs_are_python_errors(tmp_path):
@@ -192,6 +195,9 @@ def test_bad_inputs_are_python_errors(tmp_path):
         cs.run_trial(scenario, 1, controller=object())
     with pytest.raises(FileNotFoundError, match="trials.jsonl"):
         cs.read_study(str(tmp_path))
+    study = os.path.join(ROOT, "scenarios", "table1.yaml")
+    with pytest.raises(KeyError, match="no condition 'dusk'"):
+        cs.run_study(study, controllers={"dusk": object})
 
 
 def test_a_scenario_file_naming_a_python_controller_runs_with_corridor_sim_run(

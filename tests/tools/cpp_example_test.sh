@@ -3,8 +3,8 @@
 # user would (find_package(CorridorSim)), and runs its study for one trial per condition.
 #   cpp_example_test.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
-build=$1
-source=$2
+build=$(cd "$1" && pwd)
+source=$(cd "$2" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cmake --install "$build" --prefix "$work/prefix" >/dev/null
@@ -19,12 +19,11 @@ grep -Eq '^paper: [01]/1$' "$work/out"
 grep -Eq '^gap_seeker: [01]/1$' "$work/out"
 grep -q '^Fisher p: ' "$work/out"
 # A study naming a controller the program did not register is refused, located.
-sed 's/cpp: gap_seeker/cpp: nobody/' "$source/examples/cpp_controller/study.yaml" \
-  >"$source/examples/cpp_controller/.unregistered_$$.yaml"
+sed -e 's/cpp: gap_seeker/cpp: nobody/' -e "s|\.\./\.\./|$source/|g" \
+  "$source/examples/cpp_controller/study.yaml" >"$work/unregistered.yaml"
 status=0
-"$work/example/cpp_controller" "$source/examples/cpp_controller/.unregistered_$$.yaml" 1 \
-  2>"$work/err" || status=$?
-rm -f "$source/examples/cpp_controller/.unregistered_$$.yaml"
+"$work/example/cpp_controller" "$work/unregistered.yaml" 1 2>"$work/err" || status=$?
 test "$status" -eq 2
-grep -q "controller: no C++ controller named 'nobody'" "$work/err"
+grep -q "unregistered.yaml:[0-9]*:[0-9]*: conditions\[1\].controller: no C++ controller named 'nobody'" \
+  "$work/err"
 echo "cpp_example_test: ok"

@@ -134,6 +134,33 @@ TEST(Controller, EachBadCommandEndsItsTrialAsControllerErrorWithItsFirstLine) {
   EXPECT_EQ(experiment::toJsonLine(fine.run()).find("controller_error"), std::string::npos);
 }
 
+// Refuses to start.
+class RefusesToStart final : public nav::Controller {
+ public:
+  void reset(const nav::ControllerInfo&) override { throw std::runtime_error("no model file"); }
+  std::optional<nav::VelocityCommand> command(const nav::ControllerFrame&) override {
+    ADD_FAILURE() << "a controller that failed to start was asked";
+    return std::nullopt;
+  }
+};
+
+TEST(Controller, AResetThatThrowsEndsTheTrialAtItsFirstSlot) {
+  experiment::Trial trial(shortScenario(3.0), 3, std::make_unique<RefusesToStart>());
+  const experiment::TrialRecord& r = trial.run();
+  EXPECT_EQ(r.outcome, experiment::TrialOutcome::kControllerError);
+  EXPECT_EQ(r.controller_error, "reset(): no model file");
+  EXPECT_EQ(r.frames + r.frames_stalled, 1);
+}
+
+TEST(Controller, ThePapersStackIsNotTimed) {
+  // Its results must not depend on the machine: a budget no command could meet changes nothing.
+  spec::ScenarioSpec s = shortScenario(2.0);
+  experiment::Trial untimed(s, 4);
+  s.controller.budget_s = 1e-9;
+  experiment::Trial budgeted(s, 4);
+  EXPECT_EQ(experiment::toJsonLine(budgeted.run()), experiment::toJsonLine(untimed.run()));
+}
+
 TEST(Controller, TheCatalogueMakesWhatAScenarioNamesOrSaysWhereItCannot) {
   spec::ScenarioSpec s = shortScenario(1.0);
   s.controller.kind = spec::ControllerSpec::Kind::kCpp;
@@ -222,6 +249,17 @@ TEST(Controller, AWorkerProcessThatDiesIsNamedAndTheOthersFinish) {
   EXPECT_GE(finished, 1);  // the paper's trials that ran are reported
 }
 
+TEST(ControllerSpec, ParametersReachTheControllerAsJsonByYamlsCoreSchema) {
+  const spec::StudySpec study = spec::parseStudySpec(
+      "name: t\nscenario: paper_trial.yaml\ntrials: 1\nconditions:\n"
+      "  - {name: a, controller: {cpp: b, params: {a: .5, b: 0x10, c: 007, d: True, e: ~, "
+      "f: 'yes', g: [1, \"x\\\"y\"], h: {i: 1e3, j: -2.50}, k: text, l: 0o17}}}\n",
+      kScenarios + "params.yaml");
+  EXPECT_EQ(study.conditions[0].scenario.controller.params_json,
+            "{\"a\":0.5,\"b\":16,\"c\":7,\"d\":true,\"e\":null,\"f\":\"yes\",\"g\":[1,"
+            "\"x\\\"y\"],\"h\":{\"i\":1000,\"j\":-2.5},\"k\":\"text\",\"l\":15}");
+}
+
 TEST(ControllerSpec, EachWrongControllerKeyIsNamedWhereItWasWritten) {
   const std::string head = "name: t\nscenario: paper_trial.yaml\ntrials: 1\nconditions:\n";
   const std::vector<std::pair<std::string, std::string>> cases = {
@@ -232,7 +270,10 @@ TEST(ControllerSpec, EachWrongControllerKeyIsNamedWhereItWasWritten) {
       {"  - {name: a, controller: {cpp: 'two words'}}", "expected a name"},
       {"  - {name: a, controller: {cpp: b, params: [1, 2]}}", "expected a mapping of parameters"},
       {"  - {name: a, controller: {cpp: b, budget_s: -1}}", "budget_s"},
-      {"  - {name: a, controller: {cpp: b, colour: red}}", "unknown key"}};
+      {"  - {name: a, controller: {cpp: b, colour: red}}", "unknown key"},
+      {"  - {name: a, controller: {cpp: b, params: {fast: yes}}}", "write true or false"},
+      {"  - {name: a, controller: {cpp: b, params: {gain: .inf}}}", "must be finite"},
+      {"  - {name: a, controller: {cpp: b, params: {n: 0xFFFFFFFFFFFFFFFFFF}}}", "64 bits"}};
   for (const auto& [line, problem] : cases) {
     try {
       (void)spec::parseStudySpec(head + line + "\n", kScenarios + "bad_study.yaml");
