@@ -17,14 +17,14 @@ namespace corridor::nav {
 /// the paper's robot is told them (it is given the corridor's width, TD_o, and the wall to follow).
 /// No ground truth: nothing here says where the robot or the obstacles are.
 struct ControllerInfo {
-  CameraIntrinsics intrinsics;  ///< of every depth frame of the trial
-  CameraMount nominal_mount;    ///< where the Kinect is meant to sit (not where the trial put it)
-  double frame_rate_hz = 30.0;  ///< how often command() is called
-  double corridor_width_m = 2.0;             ///< the corridor's width (the paper's TD_o)
+  CameraIntrinsics intrinsics;    ///< of every depth frame of the trial
+  CameraMount nominal_mount;      ///< where the Kinect is meant to sit (not where the trial put it)
+  double frame_rate_hz = 30.0;    ///< how often command() is called
+  double corridor_width_m = 2.0;  ///< the corridor's width (the paper's TD_o)
   WallSide follow_side = WallSide::kRight;  ///< the wall the task says to follow
-  double max_linear_mps = 0.5;     ///< the drive's limits: faster commands are clipped
-  double max_angular_radps = 1.0;  ///< (see max_linear_mps)
-  std::uint64_t seed = 0;          ///< the trial's seed, for a controller that draws numbers
+  double max_linear_mps = 0.5;              ///< the drive's limits: faster commands are clipped
+  double max_angular_radps = 1.0;           ///< (see max_linear_mps)
+  std::uint64_t seed = 0;  ///< the trial's seed, for a controller that draws numbers
 };
 
 /// One control cycle's input: what a robot's software has when the Kinect's frame slot comes.

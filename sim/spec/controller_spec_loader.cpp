@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <regex>
 #include <filesystem>
+#include <regex>
 #include <string>
 
 #include "sim/spec/controller_spec.h"
@@ -58,12 +58,14 @@ void appendScalar(const NodeRef& node, std::string& out) {
   const std::string text = node.node().Scalar();
   if (node.node().Tag() == "!") return appendJsonString(text, out);  // quoted
   if (std::regex_match(text, kNull)) return void(out += "null");
-  if (std::regex_match(text, kBool)) return void(out += text[0] == 't' || text[0] == 'T' ? "true" : "false");
+  if (std::regex_match(text, kBool))
+    return void(out += text[0] == 't' || text[0] == 'T' ? "true" : "false");
   if (std::regex_match(text, kYesNo)) {
     node.fail("write true or false, or quote it for a string (a parameter's '" + text +
               "' would be a string, not a boolean)");
   }
-  if (std::regex_match(text, kSpecial)) node.fail("a parameter must be finite (JSON has no " + text + ")");
+  if (std::regex_match(text, kSpecial))
+    node.fail("a parameter must be finite (JSON has no " + text + ")");
   double value = 0.0;
   const bool octal = std::regex_match(text, kOctal);
   if (octal || std::regex_match(text, kHex)) {
