@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The dependency rule of DESIGN.md, one line per target: the project folders each may include.
 # nav/ and sensors/ include no simulator, YAML or GL header; each sim/ folder includes only the
-# folders below it (sim/CMakeLists.txt draws the same graph); Bullet, yaml-cpp, Embree and GL stay
-# inside the folders that link them, and out of every public header but Bullet's own bridge.
+# folders below it (sim/CMakeLists.txt draws the same graph), python/ only the simulator (and only
+# tools/ includes python/); Bullet, yaml-cpp, Embree and GL stay inside the folders that link
+# them, and out of every public header but Bullet's own bridge.
 set -u
 cd "$1"
 status=0
@@ -26,13 +27,14 @@ allowed=(
   "sim/render:sim/experiment sim/casting sim/physics sim/spec sim/io sim/geometry sensors nav"
   "sim/rosbag:sim/experiment sim/io nav"
   "sim/video:sim/render sim/experiment sim/casting sim/physics sim/spec sim/io sim/geometry sensors nav"
+  "python:sim/experiment sim/casting sim/physics sim/spec sim/io sim/geometry sensors nav"
 )
 for line in "${allowed[@]}"; do
   folder=${line%%:*}
   pattern="$folder/"
   for dep in ${line#*:}; do pattern="$pattern|$dep/"; done
   report "$folder/ may include only ${line#*:} (and itself)" \
-    "$(grep -rnE '#include *"(nav|sensors|sim|tools)/' "$folder" --include='*.h' --include='*.cpp' |
+    "$(grep -rnE '#include *"(nav|sensors|sim|python|tools)/' "$folder" --include='*.h' --include='*.cpp' |
       grep -vE "#include *\"($pattern)" | grep -vE "^$folder/[^:]*:[0-9]+:#include \"sim/build_commit.h\"")"
 done
 report "sim/ has no files outside its folders" "$(find sim -maxdepth 1 -name '*.h' -o -maxdepth 1 -name '*.cpp')"
