@@ -7,10 +7,13 @@ PaperController::PaperController(const NavigatorParams& params)
 
 void PaperController::reset(const ControllerInfo& info) {
   info_ = info;
-  navigator_.emplace(params_);
+  // A stack that has seen nothing is already as new: a trial's first reset builds nothing.
+  if (used_) navigator_.emplace(params_);
+  used_ = false;
 }
 
 std::optional<VelocityCommand> PaperController::command(const ControllerFrame& frame) {
+  used_ = true;
   const NavigatorOutput& out =
       frame.depth != nullptr ? navigator_->step(*frame.depth, info_.nominal_mount, frame.odometry)
                              : navigator_->withoutFrame(frame.time_s);

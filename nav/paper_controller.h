@@ -30,6 +30,7 @@ class PaperController final : public Controller {
   NavigatorParams params_;
   ControllerInfo info_;
   std::optional<Navigator> navigator_;
+  bool used_ = false;  // command() was called since the stack was built
 };
 
 }  // namespace corridor::nav
