@@ -13,8 +13,8 @@
 
 #include "nav/controller.h"
 #include "sim/experiment/controller_catalogue.h"
-#include "sim/experiment/proportion_statistics.h"
 #include "sim/experiment/study.h"
+#include "sim/experiment/study_folder.h"
 #include "sim/spec/spec_error.h"
 
 namespace {
@@ -92,22 +92,13 @@ int main(int argc, char** argv) {
     std::cerr << e.what() << '\n';
     return 2;
   }
-  const std::vector<experiment::TrialRecord> records = experiment::runStudy(study, options);
-  std::vector<int> successes(study.conditions.size(), 0), trials(study.conditions.size(), 0);
-  for (const auto& r : records) {
-    for (std::size_t c = 0; c < study.conditions.size(); ++c) {
-      if (study.conditions[c].name != r.condition) continue;
-      ++trials[c];
-      successes[c] += r.outcome == experiment::TrialOutcome::kSuccess ? 1 : 0;
-    }
-  }
-  for (std::size_t c = 0; c < study.conditions.size(); ++c) {
-    std::cout << study.conditions[c].name << ": " << successes[c] << "/" << trials[c] << "\n";
-  }
-  if (study.conditions.size() == 2) {
-    std::cout << "Fisher p: "
-              << experiment::fisherExactTwoSided(successes[1], trials[1], successes[0], trials[0])
-              << "\n";
+  // The summaries report.md is made of: counts, and Fisher's p against each baseline.
+  const auto summaries = experiment::summariseStudy(experiment::describeStudy(study, argv[1], 0, 1),
+                                                    experiment::runStudy(study, options));
+  for (const experiment::ConditionSummary& s : summaries) {
+    std::cout << s.name << ": " << s.successes << "/" << s.trials << "\n";
+    if (!s.baseline.empty())
+      std::cout << "Fisher p against " << s.baseline << ": " << s.baseline_fisher_p << "\n";
   }
   return 0;
 }

@@ -17,7 +17,7 @@ cmake --build "$work/example" -j2 >/dev/null
 "$work/example/cpp_controller" "$source/examples/cpp_controller/study.yaml" 1 2 | tee "$work/out"
 grep -Eq '^paper: [01]/1$' "$work/out"
 grep -Eq '^gap_seeker: [01]/1$' "$work/out"
-grep -q '^Fisher p: ' "$work/out"
+grep -q '^Fisher p against paper: ' "$work/out"
 # A study naming a controller the program did not register is refused, located.
 sed -e 's/cpp: gap_seeker/cpp: nobody/' -e "s|\.\./\.\./|$source/|g" \
   "$source/examples/cpp_controller/study.yaml" >"$work/unregistered.yaml"
